@@ -13,6 +13,10 @@
 //! "distinguishable" means exactly "some walk of relative doors meets a
 //! different degree in the two worlds".
 //!
+//! A robot that also senses a mark on one vertex (a pebble) is the same
+//! machine with the marked vertex's states told apart from the start
+//! ([`Refinement::marked`]); [`start_doors_alike`] asks it about one world.
+//!
 //! Class ids are kept stable across rounds (the largest part of a split
 //! class keeps its id), so each state changes id at most log2(states) times
 //! and the whole history fits in O(states log states) memory. That history
@@ -173,6 +177,8 @@ pub const MAX_STATES: usize = 2_000_000;
 /// The stable partition of the states of two worlds, with its history.
 pub struct Refinement<'w> {
     worlds: [&'w World; 2],
+    /// A vertex per world that the robot senses as marked.
+    marks: [Option<usize>; 2],
     /// First state of each vertex, per world; a vertex of degree 0 has one
     /// state, otherwise one per entry port.
     first: [Vec<u32>; 2],
@@ -191,6 +197,18 @@ pub struct Refinement<'w> {
 impl<'w> Refinement<'w> {
     /// Refines the states of `a` and `b` until stable.
     pub fn new(a: &'w World, b: &'w World) -> Result<Refinement<'w>, StartError> {
+        Refinement::marked(a, b, [None, None])
+    }
+
+    /// As [`Refinement::new`], for a robot that also senses whether it
+    /// stands on the marked vertex of each world. Only
+    /// [`Refinement::equivalent`] reads the mark; a [`Verdict`]'s walk
+    /// speaks of degrees alone.
+    pub fn marked(
+        a: &'w World,
+        b: &'w World,
+        marks: [Option<usize>; 2],
+    ) -> Result<Refinement<'w>, StartError> {
         let worlds = [a, b];
         let states: usize = worlds
             .iter()
@@ -215,6 +233,7 @@ impl<'w> Refinement<'w> {
         }
         let mut r = Refinement {
             worlds,
+            marks,
             first,
             initial: Vec::new(),
             changes: vec![Vec::new(); states.len()],
@@ -283,12 +302,15 @@ impl<'w> Refinement<'w> {
     /// the classes of the predecessors of the states that changed.
     fn refine(&mut self) -> Result<(), StartError> {
         let count = self.states.len();
-        // Round 0: by degree, ids in order of first appearance.
-        let mut by_degree: HashMap<usize, u32> = HashMap::new();
+        // Round 0: by degree (and mark), ids in order of first appearance.
+        let mut by_degree: HashMap<(usize, bool), u32> = HashMap::new();
         let mut class = Vec::with_capacity(count);
         for s in 0..count {
             let next = by_degree.len() as u32;
-            class.push(*by_degree.entry(self.degree(s)).or_insert(next));
+            let (w, v, _) = self.states[s];
+            let marked = self.marks[w as usize] == Some(v as usize);
+            let key = (self.degree(s), marked);
+            class.push(*by_degree.entry(key).or_insert(next));
         }
         self.initial = class.clone();
         let mut members: Vec<Vec<u32>> = vec![Vec::new(); by_degree.len()];
@@ -456,6 +478,24 @@ pub fn distinguish(a: &World, sa: Start, b: &World, sb: Start) -> Result<Verdict
     let s = r.state(0, sa)?;
     let t = r.state(1, sb)?;
     Ok(r.verdict(s, t))
+}
+
+/// How many of the start's doors a robot that senses degrees and a mark on
+/// the start vertex can never tell from the start reference, by any walk:
+/// the ports p of the start with (start, p) indistinguishable from (start,
+/// start reference), so at least 1. Coming back to the start by a new way,
+/// a pebble robot cannot know which of these doors it came in by.
+pub fn start_doors_alike(world: &World) -> Result<usize, StartError> {
+    let r = Refinement::marked(world, world, [Some(world.start()), None])?;
+    let own = r.state(0, Start::of(world))?;
+    let vertex = world.start();
+    let ports = world.degree(vertex).max(1);
+    Ok((0..ports)
+        .filter(|&port| {
+            let s = r.state(0, Start { vertex, port });
+            s.is_ok_and(|s| r.equivalent(own, s))
+        })
+        .count())
 }
 
 /// The degrees a robot senses walking `walk` from `start`: at the start and

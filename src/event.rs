@@ -154,6 +154,12 @@ pub enum Event {
         e: Half,
         other: Half,
     },
+    /// e goes back to U: the robot cannot tell yet where it leads (a
+    /// pebble robot whose marker cannot name the door it came in by). It
+    /// is tried again once S has grown.
+    Defer {
+        e: Half,
+    },
     /// Map vertex `v` is identified on arrival: by its knot (knots
     /// algorithms), or by sight (`circumference+`, `bounded+`).
     Recognise {

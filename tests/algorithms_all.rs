@@ -22,11 +22,16 @@ fn every_algorithm_maps_every_shipped_scenario() {
         let s = clew::scenario::load(path).unwrap_or_else(|e| panic!("{e}"));
         for choice in choices() {
             let out = run(&s.world, &choice, None, &mut NullSink);
-            // fixed-marker (beyond the paper) is known to stop where the
-            // marker at v0 cannot tell its doors apart from what S knows
-            // (Petersen, the torus); it must say so and return no map.
+            // fixed-marker (beyond the paper) stops where the start looks
+            // the same from two of its doors (the torus); it must say so
+            // and return no map.
             if choice.name() == "fixed-marker" && matches!(out.halt, Some(Halt::Cannot(_))) {
                 assert!(out.map.is_none() && !out.correct());
+                assert!(
+                    clew::distinguish::start_doors_alike(&s.world).unwrap() > 1,
+                    "{}",
+                    path.display()
+                );
                 continue;
             }
             if !out.correct() {

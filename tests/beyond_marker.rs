@@ -1,11 +1,14 @@
 //! The pebble baselines (issue 7 §2): `marker` maps every simple world, and
 //! gives up only where two doors of one vertex lead to one neighbour;
-//! `fixed-marker` maps every Figure 4 lattice and never returns a wrong
-//! map; the ε strings, which also name a door, beat both there.
+//! `fixed-marker` maps every world but some whose start looks the same from
+//! two of its doors (`clew::distinguish::start_doors_alike`), where no walk
+//! tells a vertex pebble's robot which door it came back by; neither ever
+//! returns a wrong map; the ε strings, which also name a door, beat both.
 
 mod common;
 
 use clew::body::Halt;
+use clew::distinguish::start_doors_alike;
 use clew::iso::isomorphic;
 use clew::world::{self, World};
 use common::*;
@@ -25,30 +28,74 @@ fn marker_maps_every_simple_world() {
     }
 }
 
-#[test]
-fn marker_gives_up_only_on_parallel_doors_and_mostly_finishes() {
-    let (mut done, mut gave_up) = (0, 0);
-    for seed in 0..400u64 {
-        let n = 1 + seed as usize % 20;
-        let w = random_world(seed, n, n);
-        let out = outcome(&w, "marker");
+/// The worlds of the pebble checks: random multigraphs and random simple
+/// graphs, sparse and dense, 1 to 25 vertices.
+fn pebble_worlds() -> impl Iterator<Item = (u64, World)> {
+    (0..1000u64).map(|seed| {
+        let n = 1 + seed as usize % 25;
+        let w = if seed % 2 == 0 {
+            random_world(seed, n, n)
+        } else {
+            random_simple_world(seed, n, [0, n / 2, 2 * n][seed as usize % 3])
+        };
+        (seed, w)
+    })
+}
+
+/// Runs `name` on every pebble world; a run that gives up must return no
+/// map and satisfy `may_give_up`. Returns how many gave up.
+fn gives_up_only_where(name: &str, may_give_up: impl Fn(&World) -> bool) -> usize {
+    let mut gave_up = 0;
+    for (seed, w) in pebble_worlds() {
+        let out = outcome(&w, name);
         match out.halt {
-            None => {
-                assert!(out.correct(), "seed {seed}: {:?}", out.check);
-                done += 1;
-            }
+            None => assert!(out.correct(), "{name} seed {seed}: {:?}", out.check),
             Some(Halt::Cannot(_)) => {
-                assert!(
-                    out.map.is_none() && has_repeated_neighbour(&w),
-                    "seed {seed}"
-                );
+                assert!(out.map.is_none() && may_give_up(&w), "{name} seed {seed}");
                 gave_up += 1;
             }
-            Some(h) => panic!("seed {seed}: {h}"),
+            Some(h) => panic!("{name} seed {seed}: {h}"),
         }
     }
-    eprintln!("marker on random multigraphs: {done} mapped, {gave_up} gave up");
-    assert!(done > gave_up);
+    eprintln!("{name} on 1000 random worlds: {gave_up} gave up");
+    gave_up
+}
+
+/// Where two doors of y lead to the marker at v_k and look alike from
+/// there, `marker` defers e; it gives up only if that never resolves. In
+/// these worlds that happens only where, besides, the start doors look
+/// alike (an observation, checked here, not a theorem).
+#[test]
+fn marker_gives_up_only_on_parallel_doors_and_rarely() {
+    let gave_up = gives_up_only_where("marker", |w| {
+        has_repeated_neighbour(w) && start_doors_alike(w).unwrap() > 1
+    });
+    assert!(gave_up <= 5, "{gave_up}");
+}
+
+/// Deferring a door until S grows, then measuring probes into U, leaves
+/// `fixed-marker` stuck only where the start looks the same from two of
+/// its doors.
+#[test]
+fn fixed_marker_gives_up_only_where_the_start_doors_look_alike() {
+    let gave_up = gives_up_only_where("fixed-marker", |w| start_doors_alike(w).unwrap() > 1);
+    assert!(gave_up <= 10, "{gave_up}");
+}
+
+#[test]
+fn fixed_marker_maps_petersen_but_not_the_torus() {
+    let load = |name: &str| {
+        let path = format!("scenarios/{name}.ron");
+        clew::scenario::load(std::path::Path::new(&path))
+            .unwrap()
+            .world
+    };
+    let petersen = outcome(&load("petersen"), "fixed-marker");
+    assert!(petersen.correct(), "{:?}", petersen.halt);
+    let torus = load("torus-4x4");
+    assert_eq!(start_doors_alike(&torus).unwrap(), 4);
+    let out = outcome(&torus, "fixed-marker");
+    assert!(matches!(out.halt, Some(Halt::Cannot(_))) && out.map.is_none());
 }
 
 #[test]
@@ -90,30 +137,4 @@ fn fixed_marker_maps_the_figure_4_lattices_and_costs_more_than_the_string() {
         let out = outcome(&w, "fixed-marker");
         assert!(out.correct(), "holes seed {seed}: {:?}", out.halt);
     }
-}
-
-#[test]
-fn fixed_marker_never_returns_a_wrong_map() {
-    let (mut done, mut gave_up) = (0, 0);
-    for seed in 0..400u64 {
-        let n = 1 + seed as usize % 20;
-        let w = random_simple_world(seed, n, [0, n / 2, 2 * n][seed as usize % 3]);
-        let out = outcome(&w, "fixed-marker");
-        match out.halt {
-            None => {
-                assert!(out.correct(), "seed {seed}: {:?}", out.check);
-                done += 1;
-            }
-            Some(Halt::Cannot(_)) => {
-                assert!(
-                    out.map.is_none() && w.m() >= w.n(),
-                    "seed {seed}: gave up on a tree"
-                );
-                gave_up += 1;
-            }
-            Some(h) => panic!("seed {seed}: {h}"),
-        }
-    }
-    eprintln!("fixed-marker on random simple worlds: {done} mapped, {gave_up} gave up");
-    assert!(done > 10 * gave_up);
 }

@@ -3,7 +3,7 @@
 //! worlds, and small worlds are checked against exhaustive walks.
 
 use clew::body::{Body, StringLength};
-use clew::distinguish::{Start, Verdict, distinguish};
+use clew::distinguish::{Start, Verdict, distinguish, start_doors_alike};
 use clew::event::Intent;
 use clew::world::{self, World};
 use rand_chacha::ChaCha8Rng;
@@ -395,4 +395,67 @@ fn agrees_with_exhaustive_walks_on_small_random_worlds() {
         }
     }
     assert!(distinguished > 200 && alike > 20, "{distinguished} {alike}");
+}
+
+/// Whether a robot sensing degrees and a mark on the start vertex can tell
+/// start ports p and q apart: a search over pairs of (vertex, entry port)
+/// states, independent of the refinement.
+fn pebble_tells(w: &World, p: usize, q: usize) -> bool {
+    let v0 = w.start();
+    let sense = |v: usize| (w.degree(v), v == v0);
+    let mut seen = std::collections::HashSet::new();
+    let mut todo = vec![((v0, p), (v0, q))];
+    while let Some(((a, pa), (b, pb))) = todo.pop() {
+        if sense(a) != sense(b) {
+            return true;
+        }
+        if !seen.insert(((a, pa), (b, pb))) {
+            continue;
+        }
+        let d = w.degree(a);
+        for door in 0..d {
+            let (ea, eb) = (w.end(a, (pa + door) % d), w.end(b, (pb + door) % d));
+            todo.push(((ea.vertex, ea.port), (eb.vertex, eb.port)));
+        }
+    }
+    false
+}
+
+#[test]
+fn counts_the_start_doors_a_pebble_robot_cannot_tell_apart() {
+    let load = |name: &str| {
+        clew::scenario::load(std::path::Path::new(&format!("scenarios/{name}.ron")))
+            .unwrap()
+            .world
+    };
+    assert_eq!(start_doors_alike(&load("torus-4x4")).unwrap(), 4);
+    assert_eq!(start_doors_alike(&load("petersen")).unwrap(), 1);
+    assert_eq!(start_doors_alike(&full_lattice(5)).unwrap(), 1);
+    assert_eq!(start_doors_alike(&world::cycle(6).unwrap()).unwrap(), 2);
+    // One vertex with self-loops: every walk comes back to the mark.
+    let loops = World::from_ports(vec![vec![(0, 3), (0, 2), (0, 1), (0, 0)]], 0, 0).unwrap();
+    assert_eq!(start_doors_alike(&loops).unwrap(), 4);
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    for name in [
+        "office",
+        "parallel",
+        "self-loop",
+        "triangle-tail",
+        "tree",
+        "one-room",
+    ] {
+        let w = load(name);
+        let d = w.degree(w.start()).max(1);
+        let alike = (0..d)
+            .filter(|&p| !pebble_tells(&w, w.start_port(), p))
+            .count();
+        assert_eq!(start_doors_alike(&w).unwrap(), alike, "{name}");
+        // Turning the world's numbering at some vertex changes nothing.
+        let v = (rng.next_u64() % w.n() as u64) as usize;
+        assert_eq!(
+            start_doors_alike(&w.rotated(v, 1)).unwrap(),
+            alike,
+            "{name}"
+        );
+    }
 }

@@ -6,6 +6,7 @@ mod algo_short_support;
 
 use algo_short_support::{choices, world};
 use clew::body::{Halt, NullSink};
+use clew::distinguish::start_doors_alike;
 use clew::iso::isomorphic;
 use clew::run::run;
 use clew::world::World;
@@ -30,10 +31,11 @@ proptest! {
                 prop_assert!(has_parallel_doors(&w), "{} gave up on a simple graph: {:?}", choice.label(), w);
                 continue;
             }
-            // `fixed-marker` gives up where the doors of v0 look alike from
-            // what S knows (its module doc): never a wrong map.
+            // `fixed-marker` gives up only where the start looks the same
+            // from two of its doors (its module doc): never a wrong map.
             if choice.name() == "fixed-marker" && matches!(out.halt, Some(Halt::Cannot(_))) {
                 prop_assert!(out.map.is_none() && !out.correct());
+                prop_assert!(start_doors_alike(&w).unwrap() > 1, "fixed-marker gave up on {:?}", w);
                 continue;
             }
             prop_assert!(out.halt.is_none(), "{}: {:?} on {:?}", choice.label(), out.halt, w);
@@ -50,10 +52,6 @@ proptest! {
         prop_assert_eq!(w.m() + 1, w.n());
         for choice in choices() {
             let out = run(&w, &choice, None, &mut NullSink);
-            if choice.name() == "fixed-marker" && matches!(out.halt, Some(Halt::Cannot(_))) {
-                prop_assert!(out.map.is_none());
-                continue;
-            }
             prop_assert!(out.correct(), "{}: {:?} {:?} on {:?}", choice.label(), out.halt, out.check, w);
         }
     }

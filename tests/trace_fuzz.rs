@@ -242,7 +242,8 @@ fn event() -> impl Strategy<Value = clew::event::Event> {
     let case = prop_oneof![
         Just(Case::StringEarly),
         Just(Case::WrongEnd),
-        Just(Case::NoDoor)
+        Just(Case::NoDoor),
+        Just(Case::Degree)
     ];
     prop_oneof![
         (any::<u32>(), intent).prop_map(|(door, intent)| Event::Go { door, intent }),
@@ -267,6 +268,7 @@ fn event() -> impl Strategy<Value = clew::event::Event> {
         any::<u32>().prop_map(|degree| Event::NonLoop { degree }),
         (half(), half()).prop_map(|(e, other)| Event::Loop { e, other }),
         any::<u32>().prop_map(|v| Event::Recognise { v }),
+        half().prop_map(|e| Event::Defer { e }),
         Just(Event::Done),
     ]
 }

@@ -14,16 +14,21 @@
 //!   is explored). Which door it came in by is asked by probes
 //!   ([`super::frame`]): the wanted door alone -> confirm (case 3), loop
 //!   augmentation; refuted -> reject (case 2), retrace; the doors of v0
-//!   look alike from what S knows -> the run stops with `Halt::Cannot`:
-//!   a vertex pebble cannot tell them apart there, and it never guesses.
+//!   look alike from what S knows -> e is deferred: the robot retraces to
+//!   v_u, crosses e back to v_k, where it knows its frame again, and puts
+//!   e back in U. It takes the closest edge not deferred instead, and tries
+//!   e again after the next augmentation, when S may tell the doors apart.
+//!   It never guesses: if every edge of U is deferred with S unchanged,
+//!   the run stops with `Halt::Cannot`.
 //!
-//! All rejected: v_u is new. Probes are `validate`, like the test path.
+//! All rejected: v_u is new. Probes are `validate`, like the test path;
+//! the way back from a deferred e is `retrace`.
 
 use super::fixed_epsilon::{hypotheses, retrace_from, test_path};
-use super::frame::Doors;
-use super::nav::greedy;
+use super::frame::{Doors, Measured, Memory};
+use super::nav::{Arrival, greedy_deferring};
 use super::search::Search;
-use super::{Map, Params, Pose};
+use super::{Door, Map, Params, Pose};
 use crate::body::{Halt, Robot};
 use crate::event::{Case, Event, Half, Intent};
 
@@ -31,12 +36,20 @@ pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
     let map = Map::new(robot.degree());
     robot.place_marker()?;
     let mut search = Search::new();
-    greedy(robot, map, |robot, map, e| {
-        validate(robot, map, &mut search, e)
+    let mut measured = Measured::default();
+    greedy_deferring(robot, map, |robot, map, e, thorough| {
+        let measured = thorough.then_some(&mut measured);
+        validate(robot, map, &mut search, e, measured)
     })
 }
 
-fn validate(robot: &mut Robot, map: &mut Map, search: &mut Search, e: Half) -> Result<Pose, Halt> {
+fn validate(
+    robot: &mut Robot,
+    map: &mut Map,
+    search: &mut Search,
+    e: Half,
+    mut thorough: Option<&mut Measured>,
+) -> Result<Arrival, Halt> {
     search.tree(map, 0);
     let hypotheses = hypotheses(map, search);
     let of = hypotheses.len() as u32;
@@ -85,15 +98,25 @@ fn validate(robot: &mut Robot, map: &mut Map, search: &mut Search, e: Half) -> R
             } else {
                 arrival[0] as usize
             };
-            // At v_u itself the robot came in by e, whose far end is in U;
-            // at the end of a walk it may have come in by any door.
-            let xs = if taken.is_empty() {
-                map.open_doors(0).map(|x| (x + turn) % d0).collect()
-            } else {
-                (0..d0).collect()
-            };
-            let (found, b) = ways.identify(robot, xs, wanted)?;
+            // At v_u itself, the robot's door 0 is entry-relative `turn`.
+            let shift = if taken.is_empty() { turn } else { 0 };
+            let mut xs = (0..d0)
+                .filter(|&x| could_have_come(map, &taken, x))
+                .map(|x| (x + shift) % d0)
+                .collect();
+            let mut memory = Memory::default();
+            let (mut found, b) = ways.identify(robot, &mut xs, wanted, 0, &mut memory)?;
             back = b;
+            if let (None, Some(measured)) = (found, thorough.as_deref_mut()) {
+                let asked = Asked {
+                    e,
+                    taken: &taken,
+                    turn,
+                    wanted,
+                };
+                let told = asked.again(robot, &ways, back, &mut xs, (&mut memory, measured))?;
+                (found, back) = told;
+            }
             // The map door the robot's door 0 now is, if h' holds.
             let now = (wanted + d0 - back) % d0;
             match found {
@@ -101,16 +124,22 @@ fn validate(robot: &mut Robot, map: &mut Map, search: &mut Search, e: Half) -> R
                     robot.note(Event::Confirm)?;
                     robot.note(Event::Loop { e, other: h })?;
                     map.join(e, h);
-                    return Ok(Pose {
+                    return Ok(Arrival::Known(Pose {
                         at: 0,
                         ref_door: now,
-                    });
+                    }));
                 }
                 Some(false) => verdict = Some(Case::WrongEnd),
                 None => {
-                    return Err(Halt::Cannot(
-                        "the marker at v0 cannot tell by which door the robot came in: its doors look alike from what S knows".into(),
-                    ));
+                    robot.note(Event::Defer { e })?;
+                    turn = back_to_v_u(robot, &taken, back, turn)?;
+                    // Door 0 of v_u's first entry leads back along e.
+                    let d = robot.degree();
+                    robot.go((d - turn) % d, Intent::Retrace)?;
+                    return Ok(Arrival::Deferred(Pose {
+                        at: e.v as usize,
+                        ref_door: e.door as usize,
+                    }));
                 }
             }
         }
@@ -119,21 +148,115 @@ fn validate(robot: &mut Robot, map: &mut Map, search: &mut Search, e: Half) -> R
             case,
             after: taken.len() as u32,
         })?;
-        if let Some(&(first, _)) = taken.first() {
-            retrace_from(robot, &taken, back)?;
-            turn = first;
-        } else {
-            let d = robot.degree();
-            turn = (turn + d - back) % d;
-        }
+        turn = back_to_v_u(robot, &taken, back, turn)?;
     }
     let degree = robot.degree();
     robot.note(Event::NonLoop {
         degree: degree as u32,
     })?;
     let v = map.add_vertex(e, degree);
-    Ok(Pose {
+    Ok(Arrival::Known(Pose {
         at: v,
         ref_door: turn,
-    })
+    }))
+}
+
+/// Whether the robot, at v0 after the walk `taken` from v_u, can have come
+/// in by map door x, given what it sensed on the way. Walked back from x
+/// through S, the walk must meet the degrees it sensed and no marker; and
+/// if it stays in S to the end, it names v_u and e's far end there, which
+/// must be a door in U (e is not explored, and it is not its own far end).
+/// At v_u itself (no walk), x is the entry door, which must be in U.
+fn could_have_come(map: &Map, taken: &[(usize, usize)], x: usize) -> bool {
+    let (mut v, mut r, mut rel) = (0, x, 0);
+    for &(door, degree) in taken.iter().rev() {
+        let t = (r + rel) % map.degree(v);
+        let Some(to) = map.target(Half::new(v, t)) else {
+            // Beyond S: nothing more is known.
+            return true;
+        };
+        let w = to.v as usize;
+        if w == 0 || map.degree(w) != degree {
+            return false;
+        }
+        (v, r, rel) = (w, to.door as usize, (degree - door) % degree);
+    }
+    let far = Half::new(v, (r + rel) % map.degree(v));
+    map.door(far) == Door::Open
+}
+
+/// Crosses back the steps `taken` (the way back at their end being
+/// relative door `back`) to v_u; returns the new entry-relative index of
+/// the robot's door 0 there, `turn` being the one before the walk.
+fn back_to_v_u(
+    robot: &mut Robot,
+    taken: &[(usize, usize)],
+    back: usize,
+    turn: usize,
+) -> Result<usize, Halt> {
+    if let Some(&(first, _)) = taken.first() {
+        retrace_from(robot, taken, back)?;
+        Ok(first)
+    } else {
+        let d = robot.degree();
+        Ok((turn + d - back) % d)
+    }
+}
+
+/// The question the marker could not answer from S: the robot came to v0
+/// along `taken` from v_u (whose door 0 was entry-relative `turn`), and
+/// is its door 0 `wanted`?
+struct Asked<'t> {
+    e: Half,
+    taken: &'t [(usize, usize)],
+    turn: usize,
+    wanted: usize,
+}
+
+impl Asked<'_> {
+    /// Asks again, thoroughly: the robot goes back to v0 by a way it knows
+    /// (v_u, across e, through S), measures probes into U from each door
+    /// left ([`Doors::learn`]), comes the first way again (across e, along
+    /// `taken`) and walks them; until the answer is known or nothing more
+    /// is learnt. `back` is the relative door that is door 0 of the frame
+    /// of `xs`; returns the answer and the new `back`.
+    fn again(
+        &self,
+        robot: &mut Robot,
+        ways: &Doors,
+        mut back: usize,
+        xs: &mut Vec<usize>,
+        (memory, measured): (&mut Memory, &mut Measured),
+    ) -> Result<(Option<bool>, usize), Halt> {
+        let (map, (v_k, a)) = (ways.map, (self.e.v as usize, self.e.door as usize));
+        let mut nav = Search::new();
+        loop {
+            let t = back_to_v_u(robot, self.taken, back, self.turn)?;
+            let d = robot.degree();
+            robot.go((d - t) % d, Intent::Validate)?;
+            let mut pose = Pose {
+                at: v_k,
+                ref_door: a,
+            };
+            nav.go_to(robot, map, &mut pose, 0, Intent::Validate)?;
+            let told = ways.learn(robot, &mut pose, (xs, self.wanted), memory, measured)?;
+            nav.go_to(robot, map, &mut pose, v_k, Intent::Validate)?;
+            robot.go(pose.relative(map, a), Intent::Validate)?;
+            for &(door, _) in self.taken {
+                robot.go(door, Intent::Validate)?;
+            }
+            // Door 0 of the frame of xs: the arrival, or at v_u itself the
+            // entry-relative door `turn`.
+            let frame = if self.taken.is_empty() {
+                (d - self.turn) % d
+            } else {
+                0
+            };
+            let (found, b) = ways.identify(robot, xs, self.wanted, frame, memory)?;
+            back = b;
+            if found.is_some() || !told {
+                return Ok((found, back));
+            }
+        }
+    }
 }

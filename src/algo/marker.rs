@@ -28,17 +28,20 @@
 //!    probes of a few crossings out and back ([`super::frame`]: each
 //!    x predicts degrees and the marker wherever S knows the way; S is
 //!    exact, so a contradiction is proof). a refuted: not e; a alone: e. If
-//!    in the end not exactly one door is left, the arrivals look alike from
-//!    v_k and the run stops with `Halt::Cannot` instead of guessing (only
-//!    on worlds with two doors of one vertex to one neighbour).
-//!    Then loop augmentation, and the robot fetches the marker from v_k.
+//!    in the end more than one door is left, the arrivals look alike from
+//!    v_k (only on worlds with two doors of one vertex to one neighbour):
+//!    the robot does not guess but defers e. It fetches the marker from v_k,
+//!    puts e back in U and takes the closest edge not deferred; e is tried
+//!    again after the next augmentation. If every edge of U is deferred
+//!    twice with S unchanged, the run stops with `Halt::Cannot`.
+//!    Otherwise loop augmentation, and the robot fetches the marker from v_k.
 //!
 //! Intents: every crossing of steps 1 and 2 is `validate`, the way back to
 //! v_u after a fruitless tour `retrace`.
 
-use super::frame::Doors;
+use super::frame::{Doors, Memory};
 use super::movable_epsilon::{non_loop, tour};
-use super::nav::greedy;
+use super::nav::{Arrival, greedy};
 use super::search::Search;
 use super::{Map, Params, Pose};
 use crate::body::{Halt, Robot};
@@ -52,11 +55,16 @@ pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
     })
 }
 
-fn validate(robot: &mut Robot, map: &mut Map, search: &mut Search, e: Half) -> Result<Pose, Halt> {
+fn validate(
+    robot: &mut Robot,
+    map: &mut Map,
+    search: &mut Search,
+    e: Half,
+) -> Result<Arrival, Halt> {
     let mut left: Vec<bool> = (0..map.n()).map(|v| map.has_open(v)).collect();
     let of = left.iter().filter(|&&c| c).count() as u32;
     if of == 0 {
-        return non_loop(robot, map, e);
+        return non_loop(robot, map, e).map(Arrival::Known);
     }
     let (v_k, a) = (e.v as usize, e.door as usize);
     robot.place_marker()?;
@@ -69,7 +77,12 @@ fn validate(robot: &mut Robot, map: &mut Map, search: &mut Search, e: Half) -> R
         robot.marker_here()
     })? {
         robot.note(Event::Confirm)?;
-        let (c, fetch) = back_link(robot, map, search, &mut pose, e)?;
+        let Some((c, fetch)) = back_link(robot, map, search, &mut pose, e)? else {
+            robot.note(Event::Defer { e })?;
+            search.go_to(robot, map, &mut pose, v_k, Intent::Validate)?;
+            robot.take_marker()?;
+            return Ok(Arrival::Deferred(pose));
+        };
         let other = Half::new(pose.at, c);
         robot.note(Event::Loop { e, other })?;
         map.join(e, other);
@@ -77,29 +90,30 @@ fn validate(robot: &mut Robot, map: &mut Map, search: &mut Search, e: Half) -> R
             search.go_to(robot, map, &mut pose, v_k, Intent::Validate)?;
             robot.take_marker()?;
         }
-        return Ok(pose);
+        return Ok(Arrival::Known(pose));
     }
     search.go_to(robot, map, &mut pose, v_k, Intent::Retrace)?;
     robot.go(pose.relative(map, a), Intent::Retrace)?;
     robot.take_marker()?;
-    non_loop(robot, map, e)
+    non_loop(robot, map, e).map(Arrival::Known)
 }
 
 /// At y = v_u with the marker: which of y's doors in U is e's far end, and
 /// whether the marker was left at v_k to be fetched (with one door in U it
-/// is picked up at y at once).
+/// is picked up at y at once); `None` when the doors look alike (the
+/// marker is then at v_k, the robot at y).
 fn back_link(
     robot: &mut Robot,
     map: &Map,
     search: &mut Search,
     pose: &mut Pose,
     e: Half,
-) -> Result<(usize, bool), Halt> {
+) -> Result<Option<(usize, bool)>, Halt> {
     let (y, v_k) = (pose.at, e.v as usize);
     let doors: Vec<usize> = map.open_doors(y).collect();
     robot.take_marker()?;
     if doors.len() == 1 {
-        return Ok((doors[0], false));
+        return Ok(Some((doors[0], false)));
     }
     search.go_to(robot, map, pose, v_k, Intent::Validate)?;
     robot.place_marker()?;
@@ -122,7 +136,7 @@ fn back_link(
     if landers.len() < 2 {
         let c = landers.first().copied();
         let c = c.ok_or_else(|| Halt::Misuse(format!("no door of v{y} in U leads to v{v_k}")))?;
-        return Ok((c, true));
+        return Ok(Some((c, true)));
     }
     // Two or more: ask, from v_k, by which door each one came in.
     let mut left = Vec::new();
@@ -131,29 +145,28 @@ fn back_link(
         let (v_k, a) = (e.v as usize, e.door as usize);
         // Entered v_k by one of its unexplored doors: those in U, and a.
         let xs = map.open_doors(v_k).chain([a]);
-        let xs = xs.filter(|&x| y != v_k || x != c).collect();
+        let mut xs = xs.filter(|&x| y != v_k || x != c).collect();
         let doors = Doors {
             map,
             at: v_k,
             marker: v_k,
             via: Some((a, y)),
         };
-        let (verdict, back) = doors.identify(robot, xs, a)?;
+        let mut memory = Memory::default();
+        let (verdict, back) = doors.identify(robot, &mut xs, a, 0, &mut memory)?;
         robot.go(back, Intent::Validate)?;
         *pose = Pose { at: y, ref_door: c };
         match verdict {
-            Some(true) => return Ok((c, true)),
+            Some(true) => return Ok(Some((c, true))),
             Some(false) => {}
             None => left.push(c),
         }
     }
     match left[..] {
-        [c] => Ok((c, true)),
+        [c] => Ok(Some((c, true))),
         [] => Err(Halt::Misuse(format!(
             "no door of v{y} in U leads back to v{v_k}"
         ))),
-        _ => Err(Halt::Cannot(format!(
-            "doors {left:?} of v{y} all lead to the marker at v{v_k} and look alike from there: a vertex marker cannot tell which is e"
-        ))),
+        _ => Ok(None),
     }
 }

@@ -73,23 +73,92 @@ impl Pose {
     }
 }
 
+/// How an exploration of e ended.
+pub(super) enum Arrival {
+    /// S and U are updated; the robot stands here.
+    Known(Pose),
+    /// The robot cannot tell yet where e leads: it has said `Defer`, come
+    /// back to v_k (standing here), and e goes back to U.
+    Deferred(Pose),
+}
+
+impl From<Pose> for Arrival {
+    fn from(pose: Pose) -> Arrival {
+        Arrival::Known(pose)
+    }
+}
+
 /// GREEDY, the strategy of the ε algorithms, `knots-greedy` and
 /// `knots-vertex` (MODEL.md §5): take the closest e = (v_k, a) from U, travel to v_k,
 /// explore a; `arrive` then says where the robot is (updating S and U) and
 /// returns its pose there. The robot stays where it arrives.
-pub(super) fn greedy(
+///
+/// `arrive` may also defer e (the pebble robots): e is then passed over
+/// (the closest edge not deferred is taken) until the next augmentation,
+/// which may tell more; once every edge of U is deferred with S unchanged,
+/// nothing more can be learnt and the run stops with `Halt::Cannot`.
+pub(super) fn greedy<A: Into<Arrival>>(
+    robot: &mut Robot,
+    map: Map,
+    mut arrive: impl FnMut(&mut Robot, &mut Map, Half) -> Result<A, Halt>,
+) -> Result<Map, Halt> {
+    explore(robot, map, false, |robot, map, e, _| arrive(robot, map, e))
+}
+
+/// GREEDY for a robot that can try harder: once every edge of U is
+/// deferred with S unchanged, each is tried again `thorough`ly (the robot
+/// may spend more to tell); only if every one is deferred again does the
+/// run stop with `Halt::Cannot`.
+pub(super) fn greedy_deferring<A: Into<Arrival>>(
+    robot: &mut Robot,
+    map: Map,
+    arrive: impl FnMut(&mut Robot, &mut Map, Half, bool) -> Result<A, Halt>,
+) -> Result<Map, Halt> {
+    explore(robot, map, true, arrive)
+}
+
+/// The loop of GREEDY; a `second` thorough pass only for a robot that can
+/// do more when asked to.
+fn explore<A: Into<Arrival>>(
     robot: &mut Robot,
     mut map: Map,
-    mut arrive: impl FnMut(&mut Robot, &mut Map, Half) -> Result<Pose, Halt>,
+    second: bool,
+    mut arrive: impl FnMut(&mut Robot, &mut Map, Half, bool) -> Result<A, Halt>,
 ) -> Result<Map, Halt> {
     let mut pose = Pose::start();
     let mut search = Search::new();
-    while let Some(e) = search.closest_open(&map, pose.at) {
+    let (mut deferred, mut thorough) = (Vec::new(), false);
+    loop {
+        let Some(e) = search.closest_open_but(&map, pose.at, &deferred) else {
+            if map.u_is_empty() {
+                break;
+            }
+            if thorough || !second {
+                return Err(Halt::Cannot(format!(
+                    "every door left in U ({}) was put back: from what the robot can sense, it cannot tell where any of them leads",
+                    map.u_len()
+                )));
+            }
+            thorough = true;
+            deferred.clear();
+            continue;
+        };
         map.take(e);
         robot.note(Event::Explore { e })?;
         search.go_to(robot, &map, &mut pose, e.v as usize, Intent::Travel)?;
         pose.explore(robot, &map, e.door as usize)?;
-        pose = arrive(robot, &mut map, e)?;
+        match arrive(robot, &mut map, e, thorough)?.into() {
+            Arrival::Known(p) => {
+                pose = p;
+                deferred.clear();
+                thorough = false;
+            }
+            Arrival::Deferred(p) => {
+                pose = p;
+                map.give_back(e);
+                deferred.push(e);
+            }
+        }
     }
     robot.note(Event::Done)?;
     Ok(map)

@@ -98,12 +98,16 @@ impl Search {
         best.map(|(_, v)| v)
     }
 
-    /// The closest e in U from `from`: fewest crossings, then lowest map
-    /// vertex, then lowest door.
-    pub fn closest_open(&mut self, map: &Map, from: usize) -> Option<Half> {
-        let v = self.nearest(map, from, |v| map.has_open(v))?;
-        let door = map.open_doors(v).next().expect("has an open door");
-        Some(Half::new(v, door))
+    /// The closest e in U from `from` that is not one of `skip`: fewest
+    /// crossings, then lowest map vertex, then lowest door.
+    pub fn closest_open_but(&mut self, map: &Map, from: usize, skip: &[Half]) -> Option<Half> {
+        let open = |v: usize| {
+            map.open_doors(v)
+                .map(move |d| Half::new(v, d))
+                .find(|h| !skip.contains(h))
+        };
+        let v = self.nearest(map, from, |v| open(v).is_some())?;
+        open(v)
     }
 
     /// The whole search tree rooted at `root`; read it with [`Search::depth`]
@@ -236,7 +240,12 @@ mod tests {
                     .min_by_key(|&v| (tree[v].unwrap().0, v));
                 let open = by(&|v| map.has_open(v))
                     .map(|v| Half::new(v, map.open_doors(v).next().unwrap()));
-                prop_assert_eq!(search.closest_open(&map, from), open);
+                prop_assert_eq!(search.closest_open_but(&map, from, &[]), open);
+                // Passing over some of U, as a deferring robot does.
+                let skip: Vec<Half> = map.u().filter(|h| mask >> ((h.v + h.door) % 64) & 1 == 0).collect();
+                let kept = |v: usize| map.open_doors(v).map(move |d| Half::new(v, d)).find(|h| !skip.contains(h));
+                let open = by(&|v| kept(v).is_some()).and_then(kept);
+                prop_assert_eq!(search.closest_open_but(&map, from, &skip), open);
                 let wanted = |v: usize| mask >> (v % 64) & 1 == 1;
                 prop_assert_eq!(search.nearest(&map, from, wanted), by(&wanted));
                 search.tree(&map, from);

@@ -102,6 +102,9 @@ pub fn narrate(event: &Event, before: &Observer) -> String {
         ),
         Event::Loop { e, other } => format!("loop: e = {e} ~ {other}"),
         Event::Recognise { v } => format!("knot read: v_u is v{v}"),
+        Event::Defer { e } => {
+            format!("e = {e} goes back to U: its far end cannot be told yet; other edges first")
+        }
         Event::Done => format!(
             "done: U is empty, S has {} vertices, {} edges",
             before.map().n(),

@@ -231,6 +231,16 @@ impl Observer {
                 let e = act.e.take().expect("checked");
                 self.map.give_back(e);
             }
+            Event::Defer { e } => {
+                if act.e != Some(*e) {
+                    return Err(format!("defer {e}, but e is not under exploration"));
+                }
+                act.e = None;
+                act.v_u = None;
+                act.hypothesis = None;
+                act.visiting = None;
+                self.map.give_back(*e);
+            }
             Event::NonLoop { degree } => self.non_loop(*degree as usize)?,
             Event::Loop { e, other } => self.loop_augmentation(*e, *other)?,
             Event::Recognise { v } if *v as usize >= self.map.n() => {

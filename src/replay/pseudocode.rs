@@ -220,6 +220,51 @@ pub const KNOTS_VERTEX: Listing = Listing {
     ],
 };
 
+pub const FIXED_MARKER: Listing = Listing {
+    title: "fixed-marker: a pebble that never moves (clew's reading, clew's numbering)",
+    paper: false,
+    rows: &[
+        n(1, 0, "put the marker down at v0; S ← v0; U ← doors of v0;"),
+        n(2, 0, "while U is not empty do"),
+        n(
+            3,
+            1,
+            "remove the closest e = (v_k, a) from U, passing over those put back;",
+        ),
+        n(4, 1, "traverse S to v_k and follow e to v_u;"),
+        n(5, 1, "for each hypothesis h' = (v'_k, b) in U do"),
+        n(6, 2, "the robot traverses the shortest path {v'_k, …, v0};"),
+        n(
+            7,
+            2,
+            "if the marker is at the end then // the robot is at v0",
+        ),
+        n(
+            8,
+            3,
+            "probe (measure, if need be) by which door it came in;",
+        ),
+        n(
+            9,
+            3,
+            "the door the path says, alone: confirm h', exit loop;",
+        ),
+        n(
+            10,
+            3,
+            "doors alike: put e back in U, cross back to v_k, next e;",
+        ),
+        n(11, 2, "reject h' (case 1 or 2), retrace to v_u, continue;"),
+        n(
+            12,
+            1,
+            "if a hypothesis is confirmed then do 'loop augmentation';",
+        ),
+        n(13, 1, "else do 'non-loop augmentation' on S and U;"),
+        n(14, 0, "return S;"),
+    ],
+};
+
 pub const GENERIC: Listing = Listing {
     title: "the common outline of III (clew's numbering; no listing of its own yet)",
     paper: false,
@@ -252,6 +297,7 @@ pub fn listing(algorithm: &str) -> &'static Listing {
         "knots-door" => &KNOTS_DOOR,
         "knots-greedy" => &KNOTS_GREEDY,
         "knots-vertex" => &KNOTS_VERTEX,
+        "fixed-marker" => &FIXED_MARKER,
         _ => &GENERIC,
     }
 }
@@ -314,6 +360,11 @@ impl Ctx<'_> {
         &self.events[at..]
     }
 
+    /// The algorithm's latest narration since the last Explore.
+    fn narration(&self) -> Option<&Event> {
+        self.since_explore().iter().rev().find(|e| !e.is_physical())
+    }
+
     /// The latest augmentation since the last Explore.
     fn augmented(&self) -> Option<&Event> {
         self.since_explore()
@@ -367,6 +418,7 @@ pub fn current(algorithm: &str, events: &[Event], obs: &Observer) -> Option<Span
         "knots-door" => knots_door(&ctx, last),
         "knots-greedy" => knots_greedy(&ctx, last),
         "knots-vertex" => knots_vertex(&ctx, last),
+        "fixed-marker" => fixed_marker(&ctx, last),
         _ => generic(&ctx, last),
     }
 }
@@ -575,6 +627,48 @@ fn knots_vertex(ctx: &Ctx, last: &Event) -> Option<Span> {
     }
 }
 
+fn fixed_marker(ctx: &Ctx, last: &Event) -> Option<Span> {
+    // Past the test path's doors, validating crossings are probes at v0.
+    let probing = || {
+        ctx.obs
+            .activity()
+            .hypothesis
+            .as_ref()
+            .is_some_and(|h| h.progress as usize >= h.path.len())
+    };
+    match last {
+        Event::PlaceMarker => Span::one(1),
+        Event::Explore { .. } => Span::one(3),
+        Event::Go {
+            intent: Intent::Travel | Intent::Explore,
+            ..
+        } => Span::one(4),
+        Event::Test { .. } => Span::one(5),
+        Event::Go {
+            intent: Intent::Validate,
+            ..
+        } if probing() => Span::range(7, 8),
+        Event::Go {
+            intent: Intent::Validate,
+            ..
+        } => Span::one(6),
+        Event::Confirm => Span::one(9),
+        Event::Defer { .. } => Span::one(10),
+        Event::Go {
+            intent: Intent::Retrace,
+            ..
+        } => match ctx.narration() {
+            Some(Event::Defer { .. }) => Span::one(10),
+            _ => Span::one(11),
+        },
+        Event::Reject { .. } => Span::one(11),
+        Event::Loop { .. } => Span::one(12),
+        Event::NonLoop { .. } => Span::one(13),
+        Event::Done => Span::one(14),
+        _ => fallback(ctx),
+    }
+}
+
 fn generic(ctx: &Ctx, last: &Event) -> Option<Span> {
     match last {
         Event::Explore { .. } => Span::one(3),
@@ -587,6 +681,7 @@ fn generic(ctx: &Ctx, last: &Event) -> Option<Span> {
         | Event::Confirm
         | Event::Visit { .. }
         | Event::Recognise { .. }
+        | Event::Defer { .. }
         | Event::Go {
             intent: Intent::Validate | Intent::Retrace,
             ..

@@ -68,6 +68,7 @@ pub fn write_token(out: &mut String, event: &Event) {
             write!(out, "loop:{}.{}={}.{}", e.v, e.door, other.v, other.door)
         }
         Event::Recognise { v } => write!(out, "recognise:{v}"),
+        Event::Defer { e } => write!(out, "defer:{}.{}", e.v, e.door),
         Event::Done => write!(out, "done"),
     };
 }
@@ -276,6 +277,7 @@ pub fn parse_token(tok: &str) -> Option<Event> {
             }
         }
         ("recognise", Some(v)) => Event::Recognise { v: num(v)? },
+        ("defer", Some(r)) => Event::Defer { e: half(r)? },
         _ => return None,
     })
 }
@@ -334,6 +336,7 @@ mod tests {
             Event::NonLoop { degree: 4 },
             Event::Loop { e: h, other: o },
             Event::Recognise { v: 2 },
+            Event::Defer { e: h },
             Event::Done,
         ]);
         v

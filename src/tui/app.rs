@@ -267,7 +267,12 @@ impl App {
         if e.is_augmentation() {
             self.augmentations.push(at);
         }
-        if e.is_augmentation() || matches!(e, Event::Reject { .. } | Event::Confirm | Event::Done) {
+        if e.is_augmentation()
+            || matches!(
+                e,
+                Event::Reject { .. } | Event::Confirm | Event::Defer { .. } | Event::Done
+            )
+        {
             self.marks.push(at);
         }
     }
