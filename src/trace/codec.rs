@@ -7,7 +7,7 @@
 //! door 1. Everything else is a word with its fields: `tie`, `tie:0`, `untie`,
 //! `drop`, `pickup`, `refused:2`, `knot:5`, `knot:5@0`, `explore:3.1`,
 //! `test:1/4:2.0:1,0,3`, `reject:early@3` (or `end`, `nodoor`, `degree`), `place`, `take` (the marker), `confirm`,
-//! `visit:3`, `nonloop:4`, `loop:3.1=0.2`, `recognise:2`, `done`. A half-edge
+//! `visit:3`, `nonloop:4`, `loop:3.1=0.2`, `recognise:2`, `defer:3.1`, `done`. A half-edge
 //! is written `v.door`. A `go` tagged rewind (no string picked up) is `gw1`.
 
 use crate::event::{Case, Event, Half, Intent};
