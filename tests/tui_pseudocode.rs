@@ -204,3 +204,55 @@ fn the_panel_draws_for_every_algorithm_at_every_size() {
         assert!(!render_text(&app, 120, 40).contains("Pseudocode"));
     }
 }
+
+/// `fixed-marker` on Petersen defers doors it cannot place and probes at
+/// v0: the deferral is line 10 (and so is the way back to v_k after it),
+/// probes past the test path lines 7-8, the walk of the path line 6.
+#[test]
+fn fixed_marker_lines_follow_the_events() {
+    let petersen = clew::scenario::load(std::path::Path::new("scenarios/petersen.ron")).unwrap();
+    let spans = spans_on(petersen, choice("fixed-marker"));
+    let defers: Vec<usize> = (0..spans.len())
+        .filter(|&i| matches!(spans[i].0, Event::Defer { .. }))
+        .collect();
+    assert!(!defers.is_empty(), "Petersen makes fixed-marker defer");
+    for &i in &defers {
+        assert_eq!(spans[i].1, one(10));
+        // The crossings back to v_k right after a deferral.
+        let back = spans[i + 1..].iter().take_while(|(e, _)| {
+            matches!(
+                e,
+                Event::Go {
+                    intent: Intent::Retrace,
+                    ..
+                }
+            )
+        });
+        for (_, s) in back {
+            assert_eq!(*s, one(10));
+        }
+    }
+    let (mut walked, mut probed) = (0, 0);
+    for (e, s) in &spans {
+        if matches!(
+            e,
+            Event::Go {
+                intent: Intent::Validate,
+                ..
+            }
+        ) {
+            match s {
+                s if *s == one(6) => walked += 1,
+                Some(Span { first: 7, last: 8 }) => probed += 1,
+                other => panic!("a validate crossing on {other:?}"),
+            }
+        }
+    }
+    assert!(walked > 0 && probed > 0, "{walked} {probed}");
+    assert!(
+        spans
+            .iter()
+            .filter(|(e, _)| matches!(e, Event::Confirm))
+            .all(|(_, s)| *s == one(9))
+    );
+}
