@@ -188,16 +188,15 @@ fn an_event_after_done_is_a_contradiction() {
 fn a_rejection_comes_after_as_many_validate_steps_as_it_says() {
     // The replayed hypothesis progress counts the test path's crossings; a
     // Reject names how many steps were walked: the two must agree.
-    // The algorithms beyond the paper also probe (out and back, tagged
-    // validate) while a hypothesis is open, so their progress counts more
-    // than the path's steps; this holds for the paper's readings only.
+    // `fixed-marker` also probes at v0 before it rejects (out and back,
+    // tagged validate), so it counts more, never fewer; every other
+    // algorithm agrees exactly.
+    const PROBING: [&str; 1] = ["fixed-marker"];
     let mut seen = 0;
+    let mut more: Vec<&str> = Vec::new();
     for spec in specs() {
         let w = spec.build().unwrap().world;
-        for choice in choices()
-            .into_iter()
-            .filter(|c| !c.algorithm.section.starts_with("beyond"))
-        {
+        for choice in choices() {
             let mut events: Vec<Event> = Vec::new();
             run(&w, &choice, None, &mut events);
             let mut obs = Observer::new(Arc::clone(&w), choice.string());
@@ -206,16 +205,23 @@ fn a_rejection_comes_after_as_many_validate_steps_as_it_says() {
                 if let Event::Reject { after, .. } = e {
                     seen += 1;
                     let h = obs.activity().hypothesis.as_ref().unwrap();
-                    assert_eq!(
-                        h.progress,
-                        *after,
-                        "{} on {}: {e:?}",
-                        choice.label(),
-                        spec.name
-                    );
+                    let label = format!("{} on {}: {e:?}", choice.label(), spec.name);
+                    if PROBING.contains(&choice.name()) {
+                        assert!(h.progress >= *after, "{label}: {}", h.progress);
+                        if h.progress > *after && !more.contains(&choice.name()) {
+                            more.push(choice.name());
+                        }
+                    } else {
+                        assert_eq!(h.progress, *after, "{label}");
+                    }
                 }
             }
         }
     }
     assert!(seen > 0, "no rejection in any run");
+    // The exception is needed: it does probe in these runs.
+    more.sort_unstable();
+    let mut all = PROBING.to_vec();
+    all.sort_unstable();
+    assert_eq!(more, all);
 }

@@ -235,21 +235,23 @@ pub(super) fn walk(
 
 /// Crosses back the steps actually taken, last first, to v_u.
 pub(super) fn retrace(robot: &mut Robot, taken: &[(usize, usize)]) -> Result<(), Halt> {
-    retrace_from(robot, taken, 0)
+    retrace_from(robot, taken, 0, Intent::Retrace)
 }
 
-/// As [`retrace`], the way back being relative door `back` at the end.
+/// As [`retrace`], the way back being relative door `back` at the end, each
+/// crossing tagged `intent`.
 pub(super) fn retrace_from(
     robot: &mut Robot,
     taken: &[(usize, usize)],
     back: usize,
+    intent: Intent,
 ) -> Result<(), Halt> {
     // At the end of the walk the robot's door 0 is the way back. Coming back
     // into a vertex by the door it was left by, door 0 of its first entry (the
     // way further back) is that door's index turned back.
     let mut came_back_by = back;
     for &(door, degree) in taken.iter().rev() {
-        robot.go(came_back_by, Intent::Retrace)?;
+        robot.go(came_back_by, intent)?;
         came_back_by = (degree - door) % degree;
     }
     Ok(())

@@ -132,7 +132,7 @@ fn validate(
                 Some(false) => verdict = Some(Case::WrongEnd),
                 None => {
                     robot.note(Event::Defer { e })?;
-                    turn = back_to_v_u(robot, &taken, back, turn)?;
+                    turn = back_to_v_u(robot, &taken, (back, turn), Intent::Retrace)?;
                     // Door 0 of v_u's first entry leads back along e.
                     let d = robot.degree();
                     robot.go((d - turn) % d, Intent::Retrace)?;
@@ -148,7 +148,7 @@ fn validate(
             case,
             after: taken.len() as u32,
         })?;
-        turn = back_to_v_u(robot, &taken, back, turn)?;
+        turn = back_to_v_u(robot, &taken, (back, turn), Intent::Retrace)?;
     }
     let degree = robot.degree();
     robot.note(Event::NonLoop {
@@ -186,16 +186,17 @@ fn could_have_come(map: &Map, taken: &[(usize, usize)], x: usize) -> bool {
 }
 
 /// Crosses back the steps `taken` (the way back at their end being
-/// relative door `back`) to v_u; returns the new entry-relative index of
-/// the robot's door 0 there, `turn` being the one before the walk.
+/// relative door `back`) to v_u, each crossing tagged `intent`; returns the
+/// new entry-relative index of the robot's door 0 there, `turn` being the
+/// one before the walk.
 fn back_to_v_u(
     robot: &mut Robot,
     taken: &[(usize, usize)],
-    back: usize,
-    turn: usize,
+    (back, turn): (usize, usize),
+    intent: Intent,
 ) -> Result<usize, Halt> {
     if let Some(&(first, _)) = taken.first() {
-        retrace_from(robot, taken, back)?;
+        retrace_from(robot, taken, back, intent)?;
         Ok(first)
     } else {
         let d = robot.degree();
@@ -231,7 +232,8 @@ impl Asked<'_> {
         let (map, (v_k, a)) = (ways.map, (self.e.v as usize, self.e.door as usize));
         let mut nav = Search::new();
         loop {
-            let t = back_to_v_u(robot, self.taken, back, self.turn)?;
+            // Still asking: the way back to v_u is validation, not retrace.
+            let t = back_to_v_u(robot, self.taken, (back, self.turn), Intent::Validate)?;
             let d = robot.degree();
             robot.go((d - t) % d, Intent::Validate)?;
             let mut pose = Pose {
