@@ -129,3 +129,55 @@ fn every_algorithm_can_be_compared_with_every_size() {
         }
     }
 }
+
+/// p shows both listings in place of the worlds, each with its own current
+/// line named; s writes both runs as traces that load back to their runs.
+#[test]
+fn p_shows_both_listings_and_s_saves_both_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut a = recorded(holes(), "fixed-epsilon", None);
+    let mut b = recorded(holes(), "fixed-marker", None);
+    a.save_to(dir.path());
+    b.save_to(dir.path());
+    let mut c = Compare::new(a, b);
+    press(&mut c, &[KeyCode::Right; 40]);
+    let before = render_text(&c, 200, 50);
+    assert!(
+        !before.contains("Algorithm 1: mapping by fixing"),
+        "{before}"
+    );
+    press(&mut c, &[KeyCode::Char('p')]);
+    let screen = render_text(&c, 200, 50);
+    assert!(
+        screen.contains("Algorithm 1: mapping by fixing"),
+        "{screen}"
+    );
+    assert!(
+        screen.contains("fixed-marker: a pebble that never moves"),
+        "{screen}"
+    );
+    press(&mut c, &[KeyCode::Char('p')]);
+    assert_eq!(render_text(&c, 200, 50), before);
+    press(&mut c, &[KeyCode::Char('s')]);
+    let status = c.status().unwrap().to_string();
+    assert!(
+        status.starts_with("A saved ") && status.contains(" · B saved "),
+        "{status}"
+    );
+    let mut files: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    files.sort();
+    assert_eq!(files.len(), 2, "{files:?}");
+    for (i, f) in files.iter().enumerate() {
+        let t = clew::trace::load(f).unwrap();
+        let name = t.algorithm.as_str();
+        assert!(
+            ["fixed-epsilon", "fixed-marker"].contains(&name),
+            "{i}: {name}"
+        );
+        let side = usize::from(name == "fixed-marker");
+        assert_eq!(t.events.len(), c.side(side).timeline().len());
+    }
+}

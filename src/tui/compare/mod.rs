@@ -9,7 +9,9 @@
 //!   augmentation, k one more (less) than where the sides are, so both maps
 //!   S then hold the same number of edges and the costs show what each paid
 //!   for them;
-//! - ] / [, Home, End and Tab act on each side as in the stepper.
+//! - ] / [, Home, End and Tab act on each side as in the stepper;
+//! - p shows both algorithms' pseudocode in place of the world panes, each
+//!   with its current line lit, and s saves both runs as traces.
 
 mod ui;
 
@@ -31,6 +33,8 @@ pub struct Compare {
     owed: f64,
     pub(crate) mode: Mode,
     pub(crate) help: bool,
+    /// Whether the pseudocode replaces the world panes (`p`).
+    pub(crate) pseudocode: bool,
     pub(crate) status: Option<String>,
     quit: bool,
 }
@@ -45,6 +49,7 @@ impl Compare {
             owed: 0.0,
             mode: Mode::Normal,
             help: false,
+            pseudocode: false,
             status: Some(
                 "→ steps both by a crossing, } both to the next augmentation, ? explains".into(),
             ),
@@ -139,6 +144,20 @@ impl Compare {
         });
     }
 
+    /// `s`: both runs as traces, each under its side's save directory.
+    fn save(&mut self) {
+        let saved: Vec<String> = self
+            .sides
+            .iter_mut()
+            .zip(["A", "B"])
+            .map(|(side, name)| match side.save_now() {
+                Ok(path) => format!("{name} saved {}", path.display()),
+                Err(why) => format!("{name} not saved: {why}"),
+            })
+            .collect();
+        self.status = Some(saved.join(" · "));
+    }
+
     pub fn update(&mut self, action: Action) {
         if !matches!(action, Action::Digit(_) | Action::Erase | Action::GoTo) {
             self.status = None;
@@ -207,16 +226,8 @@ impl Compare {
                 self.mode = Mode::Normal;
                 self.help = false;
             }
-            Action::TogglePseudocode => {
-                self.status =
-                    Some("the pseudocode panel is in the stepper: clew step SCENARIO --algo A".into())
-            }
-            Action::Save => {
-                self.status = Some(
-                    "compare saves nothing: record each run with clew run SCENARIO --algo A --trace-out FILE"
-                        .into(),
-                )
-            }
+            Action::TogglePseudocode => self.pseudocode = !self.pseudocode,
+            Action::Save => self.save(),
             Action::Help => self.help = !self.help,
             Action::LogUp | Action::LogDown => {}
             Action::Quit => self.quit = true,

@@ -50,7 +50,8 @@ impl Widget for &Compare {
             Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)])
                 .areas(main);
         for (i, col) in columns.into_iter().enumerate() {
-            side(self.side(i), if i == 0 { "A" } else { "B" }, col, buf);
+            let name = if i == 0 { "A" } else { "B" };
+            side(self.side(i), name, self.pseudocode, col, buf);
         }
         totals(self, summary, buf);
         key_line(self, keys, buf);
@@ -60,7 +61,9 @@ impl Widget for &Compare {
     }
 }
 
-fn side(app: &App, name: &str, area: Rect, buf: &mut Buffer) {
+/// One side: its header, then the world (or with `code` its pseudocode),
+/// the hypothesis and, given room, the costs.
+fn side(app: &App, name: &str, code: bool, area: Rect, buf: &mut Buffer) {
     let costs = if area.height >= 30 { 9 } else { 0 };
     let [head, world, hypothesis, cost] = Layout::vertical([
         Constraint::Length(1),
@@ -84,7 +87,11 @@ fn side(app: &App, name: &str, area: Rect, buf: &mut Buffer) {
         )),
     ]))
     .render(head, buf);
-    widgets::world::render(app, world, buf);
+    if code {
+        widgets::pseudocode::render(app, world, buf);
+    } else {
+        widgets::world::render(app, world, buf);
+    }
     widgets::hypothesis::render(app, hypothesis, buf);
     if costs > 0 {
         widgets::costs::render(app, cost, buf);
@@ -134,33 +141,25 @@ fn key_line(c: &Compare, area: Rect, buf: &mut Buffer) {
             Span::styled(format!("{digits}_"), style::touched()),
             Span::raw("   (Enter goes, Esc cancels)"),
         ]),
-        Mode::Normal => {
-            let mut spans = vec![Span::raw(" ")];
-            for (i, (key, what)) in [
-                ("space", "play"),
-                ("←/→", "step both"),
-                ("{ }", "augmentation k"),
-                ("[ ]", "event"),
-                ("g", "go to"),
-                ("+/-", "speed"),
-                ("Tab", "view"),
-                ("?", "help"),
-                ("q", "quit"),
-            ]
-            .into_iter()
-            .enumerate()
-            {
-                if i > 0 {
-                    spans.push(Span::styled(" · ", style::dim()));
-                }
-                spans.push(Span::styled(key, style::bold()));
-                spans.push(Span::raw(format!(" {what}")));
-            }
-            Line::from(spans)
-        }
+        Mode::Normal => widgets::keys::line(KEY_LINE, area.width),
     };
     Paragraph::new(line).render(area, buf);
 }
+
+/// The key line, most useful first.
+const KEY_LINE: &[(&str, &str)] = &[
+    ("space", "play"),
+    ("←/→", "step both"),
+    ("{ }", "augmentation k"),
+    ("[ ]", "event"),
+    ("p", "code"),
+    ("s", "save"),
+    ("g", "go to"),
+    ("+/-", "speed"),
+    ("Tab", "view"),
+    ("?", "help"),
+    ("q", "quit"),
+];
 
 const KEYS: &[(&str, &str)] = &[
     ("Space", "play or pause both, crossing by crossing"),
@@ -178,6 +177,8 @@ const KEYS: &[(&str, &str)] = &[
     ("+ and -", "play faster / slower (crossings per second)"),
     ("g N Enter", "both to step N"),
     ("Tab", "world panes: ground truth / the robot's map S"),
+    ("p", "pseudocode of both algorithms in place of the worlds"),
+    ("s", "save both runs as traces (clew replay opens each)"),
     ("?", "this help (Esc closes it)"),
     ("q, Esc", "quit"),
 ];
@@ -186,7 +187,7 @@ fn help(area: Rect, buf: &mut Buffer) {
     let [area] = Layout::horizontal([Constraint::Length(78)])
         .flex(Flex::Center)
         .areas(area);
-    let [area] = Layout::vertical([Constraint::Length(22)])
+    let [area] = Layout::vertical([Constraint::Length(24)])
         .flex(Flex::Center)
         .areas(area);
     Clear.render(area, buf);

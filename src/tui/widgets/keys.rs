@@ -31,31 +31,33 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
                 app.total()
             )),
         ]),
-        Mode::Normal => {
-            // As many keys as fit, in order; help and quit always show.
-            let (head, tail) = KEYS.split_at(KEYS.len() - 2);
-            let width = |(k, w): &(&str, &str)| k.chars().count() + w.chars().count() + 4;
-            let mut room =
-                usize::from(area.width).saturating_sub(1 + tail.iter().map(width).sum::<usize>());
-            let mut chosen: Vec<&(&str, &str)> = Vec::new();
-            for k in head {
-                if width(k) > room {
-                    break;
-                }
-                room -= width(k);
-                chosen.push(k);
-            }
-            chosen.extend(tail);
-            let mut spans = vec![Span::raw(" ")];
-            for (i, (key, what)) in chosen.into_iter().enumerate() {
-                if i > 0 {
-                    spans.push(Span::styled(" · ", style::dim()));
-                }
-                spans.push(Span::styled(*key, style::bold()));
-                spans.push(Span::raw(format!(" {what}")));
-            }
-            Line::from(spans)
-        }
+        Mode::Normal => line(KEYS, area.width),
     };
     Paragraph::new(line).render(area, buf);
+}
+
+/// `keys` (key, what it does) on one line of `width` cells: as many as fit,
+/// in order; the last two (help and quit) always show.
+pub(crate) fn line(keys: &[(&'static str, &'static str)], width: u16) -> Line<'static> {
+    let (head, tail) = keys.split_at(keys.len().saturating_sub(2));
+    let cells = |(k, w): &(&str, &str)| k.chars().count() + w.chars().count() + 4;
+    let mut room = usize::from(width).saturating_sub(1 + tail.iter().map(cells).sum::<usize>());
+    let mut chosen: Vec<&(&str, &str)> = Vec::new();
+    for k in head {
+        if cells(k) > room {
+            break;
+        }
+        room -= cells(k);
+        chosen.push(k);
+    }
+    chosen.extend(tail);
+    let mut spans = vec![Span::raw(" ")];
+    for (i, (key, what)) in chosen.into_iter().enumerate() {
+        if i > 0 {
+            spans.push(Span::styled(" · ", style::dim()));
+        }
+        spans.push(Span::styled(*key, style::bold()));
+        spans.push(Span::raw(format!(" {what}")));
+    }
+    Line::from(spans)
 }
