@@ -19,6 +19,8 @@ fn the_senses_panel_reads_only_senses() {
         "knots_here",
         "string_here",
         "holding",
+        "marker_here",
+        "carries_marker",
         "costs",
     ];
     let mut calls = 0;

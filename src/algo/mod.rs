@@ -46,8 +46,16 @@ pub struct Algorithm {
     /// The bound's expression evaluated without constants, for a sense of scale.
     pub bound_value: fn(n: u64, m: u64) -> u64,
     pub takes_length: bool,
+    /// The oracle is a vertex marker (a pebble), not a string: views and
+    /// words speak of the marker.
+    pub pebble: bool,
     pub string: fn(Params) -> StringLength,
     pub run: fn(&mut Robot, Params) -> Result<Map, Halt>,
+}
+
+/// The registered algorithm called `name`.
+pub fn named(name: &str) -> Option<&'static Algorithm> {
+    ALGORITHMS.iter().find(|a| a.name == name)
 }
 
 pub const ALGORITHMS: &[Algorithm] = &[
@@ -58,6 +66,7 @@ pub const ALGORITHMS: &[Algorithm] = &[
         bound: "O(m²n)",
         bound_value: |n, m| m.saturating_mul(m).saturating_mul(n),
         takes_length: false,
+        pebble: false,
         string: |_| StringLength::Epsilon,
         run: fixed_epsilon::run,
     },
@@ -68,6 +77,7 @@ pub const ALGORITHMS: &[Algorithm] = &[
         bound: "O(mn)",
         bound_value: |n, m| m.saturating_mul(n),
         takes_length: false,
+        pebble: false,
         string: |_| StringLength::Epsilon,
         run: movable_epsilon::run,
     },
@@ -78,6 +88,7 @@ pub const ALGORITHMS: &[Algorithm] = &[
         bound: "2m",
         bound_value: |_, m| 2 * m,
         takes_length: false,
+        pebble: false,
         string: |_| StringLength::Unbounded,
         run: knots_door::run,
     },
@@ -88,6 +99,7 @@ pub const ALGORITHMS: &[Algorithm] = &[
         bound: "O(m)",
         bound_value: |_, m| m,
         takes_length: false,
+        pebble: false,
         string: |_| StringLength::Unbounded,
         run: knots_vertex::run,
     },
@@ -98,6 +110,7 @@ pub const ALGORITHMS: &[Algorithm] = &[
         bound: "O(m)",
         bound_value: |_, m| m,
         takes_length: false,
+        pebble: false,
         string: |_| StringLength::Unbounded,
         run: knots_greedy::run,
     },
@@ -108,6 +121,7 @@ pub const ALGORITHMS: &[Algorithm] = &[
         bound: "O(mn)",
         bound_value: |n, m| m * n,
         takes_length: false,
+        pebble: false,
         string: |_| StringLength::Unbounded,
         run: circumference::run,
     },
@@ -118,6 +132,7 @@ pub const ALGORITHMS: &[Algorithm] = &[
         bound: "O(mn)",
         bound_value: |n, m| m * n,
         takes_length: true,
+        pebble: false,
         string: |p| StringLength::Edges(p.length.unwrap_or(0)),
         run: bounded::run,
     },
@@ -128,6 +143,7 @@ pub const ALGORITHMS: &[Algorithm] = &[
         bound: "O(m²n)",
         bound_value: |n, m| m.saturating_mul(m).saturating_mul(n),
         takes_length: false,
+        pebble: false,
         string: |_| StringLength::Epsilon,
         run: fixed_epsilon_plus::run,
     },
@@ -138,6 +154,7 @@ pub const ALGORITHMS: &[Algorithm] = &[
         bound: "O(m²n)",
         bound_value: |n, m| m.saturating_mul(m).saturating_mul(n),
         takes_length: false,
+        pebble: false,
         string: |_| StringLength::Epsilon,
         run: fixed_epsilon_star::run,
     },
@@ -148,6 +165,7 @@ pub const ALGORITHMS: &[Algorithm] = &[
         bound: "O(mn)",
         bound_value: |n, m| m.saturating_mul(n),
         takes_length: false,
+        pebble: false,
         string: |_| StringLength::Epsilon,
         run: movable_epsilon_plus::run,
     },
@@ -158,6 +176,7 @@ pub const ALGORITHMS: &[Algorithm] = &[
         bound: "O(mn)",
         bound_value: |n, m| m * n,
         takes_length: false,
+        pebble: false,
         string: |_| StringLength::Unbounded,
         run: string_dfs_plus::circumference,
     },
@@ -168,6 +187,7 @@ pub const ALGORITHMS: &[Algorithm] = &[
         bound: "O(mn)",
         bound_value: |n, m| m * n,
         takes_length: true,
+        pebble: false,
         string: |p| StringLength::Edges(p.length.unwrap_or(0)),
         run: string_dfs_plus::bounded,
     },
@@ -178,6 +198,7 @@ pub const ALGORITHMS: &[Algorithm] = &[
         bound: "O(mn)",
         bound_value: |n, m| m * n,
         takes_length: true,
+        pebble: false,
         string: |p| StringLength::Edges(p.length.unwrap_or(0)),
         run: bounded_unknown::run,
     },
@@ -188,6 +209,7 @@ pub const ALGORITHMS: &[Algorithm] = &[
         bound: "O(mn)",
         bound_value: |n, m| m.saturating_mul(n),
         takes_length: false,
+        pebble: true,
         string: |_| StringLength::Epsilon,
         run: marker::run,
     },
@@ -198,6 +220,7 @@ pub const ALGORITHMS: &[Algorithm] = &[
         bound: "O(m²n)",
         bound_value: |n, m| m.saturating_mul(m).saturating_mul(n),
         takes_length: false,
+        pebble: true,
         string: |_| StringLength::Epsilon,
         run: fixed_marker::run,
     },
@@ -219,7 +242,7 @@ impl std::fmt::Debug for Choice {
 impl Choice {
     /// Looks the algorithm up and checks its length parameter.
     pub fn new(name: &str, length: Option<u32>) -> Result<Choice, String> {
-        let algorithm = ALGORITHMS.iter().find(|a| a.name == name).ok_or_else(|| {
+        let algorithm = named(name).ok_or_else(|| {
             let names: Vec<_> = ALGORITHMS.iter().map(|a| a.name).collect();
             format!(
                 "unknown algorithm `{name}`; choose one of: {}",

@@ -197,6 +197,12 @@ impl Body {
         self.marker == Some(self.at)
     }
 
+    /// Whether the robot carries the marker (it knows, as it knows what it
+    /// did).
+    pub fn carries_marker(&self) -> bool {
+        self.marker.is_none()
+    }
+
     pub fn knot(&mut self, door: Option<usize>) -> Result<u32, Misuse> {
         let port = door.map(|d| self.check_door(d)).transpose()?;
         self.string.knot(self.at, port)

@@ -47,7 +47,7 @@ const MAX_FRAMES: usize = 100_000;
 pub fn run(args: ExportArgs) -> CliResult {
     if args.svg.is_none() && args.cast.is_none() {
         return Err(Failure::input(
-            "clew export: nothing to write; add --svg DIR and/or --cast FILE",
+            "export: nothing to write; add --svg DIR and/or --cast FILE",
         ));
     }
     let file = clew::trace::read(&args.trace).map_err(Failure::input)?;

@@ -90,17 +90,35 @@ pub fn run(args: RunArgs) -> CliResult {
     if args.map_out.is_some() && outcome.map.is_none() {
         eprintln!("clew: no map to write: --map-out left untouched");
     }
-    verdict(&outcome)
+    verdict(&outcome, &why_not(&choice, &scenario.world, &outcome))
 }
 
-/// Exit 1 with the reason, unless the run finished with a correct map.
-fn verdict(outcome: &Outcome) -> CliResult {
+/// Where a pebble robot gives up on a world whose start looks the same from
+/// several doors, the reason in the world's terms (the observer may say
+/// what the robot cannot know).
+fn why_not(choice: &Choice, world: &clew::world::World, outcome: &Outcome) -> String {
+    if !(choice.algorithm.pebble && matches!(outcome.halt, Some(Halt::Cannot(_)))) {
+        return String::new();
+    }
+    match clew::distinguish::start_doors_alike(world) {
+        Ok(alike) if alike > 1 => format!(
+            " (the start looks the same from {alike} of its {} doors to every walk, and a marker \
+             marks a room, not a door; fixed-epsilon's string points at one)",
+            world.degree(world.start())
+        ),
+        _ => String::new(),
+    }
+}
+
+/// Exit 1 with the reason (and `why`), unless the run finished with a
+/// correct map.
+fn verdict(outcome: &Outcome, why: &str) -> CliResult {
     match (&outcome.halt, &outcome.check) {
         (Some(Halt::MaxCrossings(max)), _) => Err(Failure::failed(format!(
             "the run passed --max-crossings {max} and was stopped; the map is incomplete (raise the limit)"
         ))),
         (Some(halt), _) => Err(Failure::failed(format!(
-            "the run did not finish: {halt}; no map"
+            "the run did not finish: {halt}; no map{why}"
         ))),
         (None, Err(mismatch)) => Err(Failure::failed(format!("the map is WRONG: {mismatch}"))),
         (None, Ok(())) => Ok(()),
@@ -223,7 +241,7 @@ mod tests {
             ),
         ];
         for (o, want) in cases {
-            let f = verdict(&o).unwrap_err();
+            let f = verdict(&o, "").unwrap_err();
             assert_eq!(f.code, 1);
             assert!(f.message.contains(want), "{}", f.message);
             assert!(!table("t", &choice, &o).contains("yes"));

@@ -57,6 +57,9 @@ pub fn describe(obs: &Observer) -> String {
             writeln!(s)
         }
     };
+    if let Some(v) = body.marker() {
+        let _ = writeln!(s, "marker      at world vertex {v}");
+    }
     let knots = string.knots();
     if !knots.is_empty() {
         let list: Vec<String> = knots

@@ -4,30 +4,49 @@
 //! the same in a live run and in a replay.
 
 use super::Observer;
-use crate::event::{Case, Event};
+use crate::event::{Case, Event, Intent};
 
 fn steps(n: u32) -> &'static str {
     if n == 1 { "step" } else { "steps" }
 }
 
 /// One event of a run of `algorithm` in words, reading its hypotheses as
-/// that algorithm narrates them: `movable-epsilon` tests places (h.door means
-/// nothing there, and its path is a move to the candidate), the others
-/// half-edges.
+/// that algorithm narrates them: the touring robots (`movable-epsilon`,
+/// `movable-epsilon+`, `marker`) test places (h.door means nothing there,
+/// and the path is a move to the candidate), the others half-edges; the
+/// pebble robots look for the marker, not the string.
 pub fn narrate_for(event: &Event, before: &Observer, algorithm: &str) -> String {
-    if algorithm != "movable-epsilon" {
-        return narrate(event, before);
-    }
+    let pebble = crate::algo::named(algorithm).is_some_and(|a| a.pebble);
+    let oracle = if pebble { "marker" } else { "string" };
     let act = before.activity();
+    if !matches!(algorithm, "movable-epsilon" | "movable-epsilon+" | "marker") {
+        // `fixed-marker` past its test path's doors: at v0, probing (or
+        // on its way to measure probes from a door it knows).
+        let probing = act.hypothesis.as_ref().is_some_and(|h| {
+            h.outcome.is_none() && h.progress as usize >= h.path.len().saturating_sub(1)
+        });
+        if let Event::Go {
+            door,
+            intent: Intent::Validate,
+        } = event
+            && pebble
+            && probing
+        {
+            return format!(
+                "cross door {door} (validate: which door of v0 did the robot come in by?)"
+            );
+        }
+        return narrate_in(event, before, oracle);
+    }
     let place = || act.hypothesis.as_ref().map(|h| h.h.v);
     match event {
         Event::Test { k, of, h, path } => {
             let doors: Vec<String> = path.iter().map(u32::to_string).collect();
             if path.is_empty() {
-                format!("h{k} of {of}: is v_u v{}? look for the string here", h.v)
+                format!("h{k} of {of}: is v_u v{}? look for the {oracle} here", h.v)
             } else {
                 format!(
-                    "h{k} of {of}: is v_u v{}? go [{}] and look for the string",
+                    "h{k} of {of}: is v_u v{}? go [{}] and look for the {oracle}",
                     h.v,
                     doors.join(" ")
                 )
@@ -35,16 +54,23 @@ pub fn narrate_for(event: &Event, before: &Observer, algorithm: &str) -> String 
         }
         Event::Reject { case, .. } => match place() {
             Some(v) => format!(
-                "h = v{v} rejected: no string there (case {})",
+                "h = v{v} rejected: no {oracle} there (case {})",
                 case.number()
             ),
-            None => "rejected: no string there".to_string(),
+            None => format!("rejected: no {oracle} there"),
         },
         Event::Confirm => match place() {
-            Some(v) => format!("h = v{v} confirmed: the string is here, v_u is v{v}"),
-            None => "confirmed: the string is here".to_string(),
+            Some(v) => format!("h = v{v} confirmed: the {oracle} is here, v_u is v{v}"),
+            None => format!("confirmed: the {oracle} is here"),
         },
-        _ => narrate(event, before),
+        // `marker` has found v_u; which of its doors e came in by is next.
+        Event::Go {
+            door,
+            intent: Intent::Validate,
+        } if pebble && act.hypothesis.as_ref().is_some_and(|h| h.outcome.is_some()) => {
+            format!("cross door {door} (validate: which door of v_u is e's far end?)")
+        }
+        _ => narrate_in(event, before, oracle),
     }
 }
 
@@ -52,6 +78,11 @@ pub fn narrate_for(event: &Event, before: &Observer, algorithm: &str) -> String 
 /// (it supplies the hypothesis a rejection refers to, and the number a new
 /// vertex gets).
 pub fn narrate(event: &Event, before: &Observer) -> String {
+    narrate_in(event, before, "string")
+}
+
+/// [`narrate`], the oracle searched for being called `oracle`.
+fn narrate_in(event: &Event, before: &Observer, oracle: &str) -> String {
     let act = before.activity();
     let hypothesis = || match &act.hypothesis {
         Some(h) => format!("h{} = {}", h.k, h.h),
@@ -77,9 +108,9 @@ pub fn narrate(event: &Event, before: &Observer) -> String {
         }
         Event::Reject { case, after } => {
             let why = match case {
-                Case::StringEarly => format!("string met after {after} {}", steps(*after)),
+                Case::StringEarly => format!("{oracle} met after {after} {}", steps(*after)),
                 Case::WrongEnd => format!(
-                    "no string, or the wrong arrival door, after {after} {}",
+                    "no {oracle}, or the wrong arrival door, after {after} {}",
                     steps(*after)
                 ),
                 Case::NoDoor => format!("a door is missing after {after} {}", steps(*after)),
@@ -94,7 +125,7 @@ pub fn narrate(event: &Event, before: &Observer) -> String {
             Some(h) => format!("h{} = {} confirmed (case 3): v_u is v{}", h.k, h.h, h.h.v),
             None => "hypothesis confirmed (case 3)".to_string(),
         },
-        Event::Visit { v } => format!("head for v{v} to look for the string"),
+        Event::Visit { v } => format!("head for v{v} to look for the {oracle}"),
         Event::NonLoop { degree } => format!(
             "non-loop: v_u is new, v{} ({degree} door{})",
             before.map().n(),

@@ -221,7 +221,7 @@ pub const KNOTS_VERTEX: Listing = Listing {
 };
 
 pub const FIXED_MARKER: Listing = Listing {
-    title: "fixed-marker: a pebble that never moves (clew's reading, clew's numbering)",
+    title: "fixed-marker: a pebble that never moves (clew's numbering)",
     paper: false,
     rows: &[
         n(1, 0, "put the marker down at v0; S ← v0; U ← doors of v0;"),
@@ -266,7 +266,7 @@ pub const FIXED_MARKER: Listing = Listing {
 };
 
 pub const GENERIC: Listing = Listing {
-    title: "the common outline of III (clew's numbering; no listing of its own yet)",
+    title: "the outline of Section III (clew's numbering)",
     paper: false,
     rows: &[
         n(1, 0, "S ← v0; U ← doors of v0; place the oracle;"),

@@ -41,6 +41,27 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         doors.push(Span::raw(format!("… {} more", degree - 24)));
     }
     lines.push(Line::from(doors));
+    if app.run.choice.algorithm.pebble {
+        // A vertex marker: all the robot senses of it is whether it lies here.
+        lines.push(Line::from(if body.marker_here() {
+            Span::styled("the marker lies here", Style::new().fg(style::STRING))
+        } else if body.carries_marker() {
+            Span::raw("the marker is in hand")
+        } else {
+            Span::raw("no marker here")
+        }));
+    } else {
+        string_lines(app, &mut lines);
+    }
+    Paragraph::new(lines)
+        .wrap(Wrap { trim: false })
+        .block(super::panel("Senses · the robot's own view"))
+        .render(area, buf);
+}
+
+/// The string's ends and the knots here.
+fn string_lines(app: &App, lines: &mut Vec<Line<'static>>) {
+    let body = app.observer().body();
     let door = |d: Option<usize>| {
         d.map(|d| format!("door {d}"))
             .unwrap_or_else(|| "no door".into())
@@ -70,8 +91,4 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             .collect();
         format!("knots: {}", list.join(", "))
     }));
-    Paragraph::new(lines)
-        .wrap(Wrap { trim: false })
-        .block(super::panel("Senses · the robot's own view"))
-        .render(area, buf);
 }

@@ -123,17 +123,35 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             robot(app, area),
         ),
     };
-    let legend = Line::from(vec![
+    let oracle = if app.run.choice.algorithm.pebble {
+        vec![
+            Span::styled("M", style::bold().fg(style::STRING)),
+            Span::raw(" marker "),
+        ]
+    } else {
+        vec![
+            Span::styled("█", Style::new().fg(style::STRING)),
+            Span::raw(" string T tie * knot "),
+        ]
+    };
+    let mut legend = vec![
         Span::styled(" R", style::bold().fg(style::ROBOT)),
         Span::raw(" robot "),
-        Span::styled("█", Style::new().fg(style::STRING)),
-        Span::raw(" string T tie * knot "),
-        Span::raw("● S ○ unknown ┄ U "),
-        Span::styled("e", style::bold().fg(style::EDGE_E)),
-        Span::raw(" "),
-        Span::styled("h", style::bold().fg(style::TEST)),
-        Span::raw(" test "),
-    ]);
+    ];
+    legend.extend(oracle);
+    let legend = Line::from(
+        [
+            legend,
+            vec![
+                Span::raw("● S ○ unknown ┄ U "),
+                Span::styled("e", style::bold().fg(style::EDGE_E)),
+                Span::raw(" "),
+                Span::styled("h", style::bold().fg(style::TEST)),
+                Span::raw(" test "),
+            ],
+        ]
+        .concat(),
+    );
     let (xb, yb) = picture.bounds;
     let canvas = Canvas::default()
         .block(super::panel(title).title_bottom(legend))
@@ -290,6 +308,13 @@ fn truth(app: &App, area: Rect) -> Picture {
             style: style::bold().fg(style::STRING),
         });
     }
+    if let Some(v) = body.marker() {
+        labels.push(Label {
+            at: pos[v],
+            text: "M",
+            style: style::bold().fg(style::STRING),
+        });
+    }
     if let Some((v, _)) = string.free_end()
         && !body.holding()
     {
@@ -371,12 +396,18 @@ fn robot(app: &App, area: Rect) -> Picture {
         }
     }
     for (v, &(w, _)) in obs.image().iter().enumerate() {
-        if obs.body().string().tied().map(|t| t.0) == Some(w) {
-            labels.push(Label {
-                at: pos[v],
-                text: "T",
-                style: style::bold().fg(style::STRING),
-            });
+        let here = |u: Option<usize>| u == Some(w);
+        for (at, text) in [
+            (obs.body().string().tied().map(|t| t.0), "T"),
+            (obs.body().marker(), "M"),
+        ] {
+            if here(at) {
+                labels.push(Label {
+                    at: pos[v],
+                    text,
+                    style: style::bold().fg(style::STRING),
+                });
+            }
         }
     }
     if let Some(v) = act.visiting {
