@@ -15,7 +15,7 @@
 //!
 //! A robot that also senses a mark on one vertex (a pebble) is the same
 //! machine with the marked vertex's states told apart from the start
-//! ([`Refinement::marked`]); [`start_doors_alike`] asks it about one world.
+//! (a marked refinement); [`start_doors_alike`] asks it about one world.
 //!
 //! Class ids are kept stable across rounds (the largest part of a split
 //! class keeps its id), so each state changes id at most log2(states) times
@@ -202,9 +202,10 @@ impl<'w> Refinement<'w> {
 
     /// As [`Refinement::new`], for a robot that also senses whether it
     /// stands on the marked vertex of each world. Only
-    /// [`Refinement::equivalent`] reads the mark; a [`Verdict`]'s walk
-    /// speaks of degrees alone.
-    pub fn marked(
+    /// [`Refinement::equivalent`] reads the mark (a [`Verdict`]'s walk
+    /// speaks of degrees alone), so this stays private to
+    /// [`start_doors_alike`].
+    fn marked(
         a: &'w World,
         b: &'w World,
         marks: [Option<usize>; 2],
@@ -486,7 +487,10 @@ pub fn distinguish(a: &World, sa: Start, b: &World, sb: Start) -> Result<Verdict
 /// start reference), so at least 1. Coming back to the start by a new way,
 /// a pebble robot cannot know which of these doors it came in by.
 pub fn start_doors_alike(world: &World) -> Result<usize, StartError> {
-    let r = Refinement::marked(world, world, [Some(world.start()), None])?;
+    // The refinement compares two worlds; the second, one bare vertex,
+    // costs one state.
+    let bare = World::from_ports(vec![vec![]], 0, 0).expect("one vertex is a world");
+    let r = Refinement::marked(world, &bare, [Some(world.start()), None])?;
     let own = r.state(0, Start::of(world))?;
     let vertex = world.start();
     let ports = world.degree(vertex).max(1);

@@ -31,8 +31,9 @@ proptest! {
                 prop_assert!(has_parallel_doors(&w), "{} gave up on a simple graph: {:?}", choice.label(), w);
                 continue;
             }
-            // `fixed-marker` gives up only where the start looks the same
-            // from two of its doors (its module doc): never a wrong map.
+            // `fixed-marker` gives up, in clew's tests, only where the start
+            // looks the same from two of its doors to every walk (its module
+            // doc); never with a wrong map.
             if choice.name() == "fixed-marker" && matches!(out.halt, Some(Halt::Cannot(_))) {
                 prop_assert!(out.map.is_none() && !out.correct());
                 prop_assert!(start_doors_alike(&w).unwrap() > 1, "fixed-marker gave up on {:?}", w);

@@ -11,22 +11,35 @@
 //! - the marker at the end: the robot is at v0, and h' holds iff it came in
 //!   by the map door the path says (walking back from there retraces S
 //!   exactly to (v'_k, b), and no other way, since every door of the path
-//!   is explored). Which door it came in by is asked by probes
-//!   ([`super::frame`]): the wanted door alone -> confirm (case 3), loop
-//!   augmentation; refuted -> reject (case 2), retrace; the doors of v0
-//!   look alike from what S knows -> e is deferred: the robot retraces to
-//!   v_u, crosses e back to v_k, where it knows its frame again, and puts
-//!   e back in U. It takes the closest edge not deferred instead, and tries
-//!   e again after the next augmentation, when S may tell the doors apart.
-//!   It never guesses: if every edge of U is deferred with S unchanged,
-//!   the run stops with `Halt::Cannot`.
+//!   is explored). Which door it came in by: first the doors its own walk
+//!   allows ([`could_have_come`]: walked back from the door through S, the
+//!   sensed degrees and unmarked vertices must fit, and e's far end must be
+//!   in U), then probes ([`super::frame`]). The wanted door alone ->
+//!   confirm (case 3), loop augmentation; refuted -> reject (case 2),
+//!   retrace; the doors of v0 look alike from what S knows -> e is
+//!   deferred: the robot retraces to v_u, crosses e back to v_k, where it
+//!   knows its frame again, and puts e back in U. It takes the closest edge
+//!   not deferred instead, and tries e again after the next augmentation,
+//!   when S may tell the doors apart.
+//! - once every edge of U is deferred with S unchanged, each is tried
+//!   again thoroughly: where probes through S leave doors alike, the robot
+//!   goes back to v0 by a way it knows, measures probes into U from each
+//!   doubtful door ([`super::frame`]'s `learn`), comes the first way again
+//!   and walks them. When nothing more is learnt it defers e again, going
+//!   from v0 to v_k through S. It never guesses: if every edge of U is
+//!   deferred in the thorough pass too, the run stops with `Halt::Cannot`.
+//!   Measured probes go at most two crossings past S, so this is no proof
+//!   that it finishes wherever some walk could tell; in clew's tests it gives
+//!   up only where the start looks the same from two of its doors to every
+//!   walk (`distinguish::start_doors_alike`), where no walk can tell.
 //!
-//! All rejected: v_u is new. Probes are `validate`, like the test path;
-//! the way back from a deferred e is `retrace`.
+//! All rejected: v_u is new. Probes and the ways of a thorough question
+//! are `validate`, like the test path; the way back from a deferred e is
+//! `retrace`.
 
 use super::fixed_epsilon::{hypotheses, retrace_from, test_path};
 use super::frame::{Doors, Measured, Memory};
-use super::nav::{Arrival, greedy_deferring};
+use super::nav::{Arrival, greedy_thorough};
 use super::search::Search;
 use super::{Door, Map, Params, Pose};
 use crate::body::{Halt, Robot};
@@ -37,7 +50,7 @@ pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
     robot.place_marker()?;
     let mut search = Search::new();
     let mut measured = Measured::default();
-    greedy_deferring(robot, map, |robot, map, e, thorough| {
+    greedy_thorough(robot, map, |robot, map, e, thorough| {
         let measured = thorough.then_some(&mut measured);
         validate(robot, map, &mut search, e, measured)
     })
@@ -114,8 +127,15 @@ fn validate(
                     turn,
                     wanted,
                 };
-                let told = asked.again(robot, &ways, back, &mut xs, (&mut memory, measured))?;
-                (found, back) = told;
+                match asked.again(robot, &ways, back, &mut xs, (&mut memory, measured))? {
+                    Thorough::Answer(yes, b) => (found, back) = (Some(yes), b),
+                    // At v0, its frame known: straight to v_k through S.
+                    Thorough::Undecided(mut pose) => {
+                        robot.note(Event::Defer { e })?;
+                        search.go_to(robot, map, &mut pose, e.v as usize, Intent::Retrace)?;
+                        return Ok(Arrival::Deferred(pose));
+                    }
+                }
             }
             // The map door the robot's door 0 now is, if h' holds.
             let now = (wanted + d0 - back) % d0;
@@ -132,14 +152,8 @@ fn validate(
                 Some(false) => verdict = Some(Case::WrongEnd),
                 None => {
                     robot.note(Event::Defer { e })?;
-                    turn = back_to_v_u(robot, &taken, (back, turn), Intent::Retrace)?;
-                    // Door 0 of v_u's first entry leads back along e.
-                    let d = robot.degree();
-                    robot.go((d - turn) % d, Intent::Retrace)?;
-                    return Ok(Arrival::Deferred(Pose {
-                        at: e.v as usize,
-                        ref_door: e.door as usize,
-                    }));
+                    return back_to_v_k(robot, &taken, (back, turn), e, Intent::Retrace)
+                        .map(Arrival::Deferred);
                 }
             }
         }
@@ -204,6 +218,34 @@ fn back_to_v_u(
     }
 }
 
+/// Crosses back the steps `taken` to v_u (as [`back_to_v_u`]) and then e
+/// to v_k, where the robot knows its frame again.
+fn back_to_v_k(
+    robot: &mut Robot,
+    taken: &[(usize, usize)],
+    frame: (usize, usize),
+    e: Half,
+    intent: Intent,
+) -> Result<Pose, Halt> {
+    let turn = back_to_v_u(robot, taken, frame, intent)?;
+    // Door 0 of v_u's first entry leads back along e.
+    let d = robot.degree();
+    robot.go((d - turn) % d, intent)?;
+    Ok(Pose {
+        at: e.v as usize,
+        ref_door: e.door as usize,
+    })
+}
+
+/// How a thorough question ended.
+enum Thorough {
+    /// Whether the robot came in by `wanted`, and the relative door that is
+    /// now door 0 of the frame of xs (the robot back where it asked).
+    Answer(bool, usize),
+    /// Nothing more was learnt; the robot stands at v0, as the pose says.
+    Undecided(Pose),
+}
+
 /// The question the marker could not answer from S: the robot came to v0
 /// along `taken` from v_u (whose door 0 was entry-relative `turn`), and
 /// is its door 0 `wanted`?
@@ -220,7 +262,7 @@ impl Asked<'_> {
     /// left ([`Doors::learn`]), comes the first way again (across e, along
     /// `taken`) and walks them; until the answer is known or nothing more
     /// is learnt. `back` is the relative door that is door 0 of the frame
-    /// of `xs`; returns the answer and the new `back`.
+    /// of `xs`.
     fn again(
         &self,
         robot: &mut Robot,
@@ -228,20 +270,17 @@ impl Asked<'_> {
         mut back: usize,
         xs: &mut Vec<usize>,
         (memory, measured): (&mut Memory, &mut Measured),
-    ) -> Result<(Option<bool>, usize), Halt> {
+    ) -> Result<Thorough, Halt> {
         let (map, (v_k, a)) = (ways.map, (self.e.v as usize, self.e.door as usize));
         let mut nav = Search::new();
         loop {
-            // Still asking: the way back to v_u is validation, not retrace.
-            let t = back_to_v_u(robot, self.taken, (back, self.turn), Intent::Validate)?;
-            let d = robot.degree();
-            robot.go((d - t) % d, Intent::Validate)?;
-            let mut pose = Pose {
-                at: v_k,
-                ref_door: a,
-            };
+            // Still asking: the way back is validation, not retrace.
+            let frame = (back, self.turn);
+            let mut pose = back_to_v_k(robot, self.taken, frame, self.e, Intent::Validate)?;
             nav.go_to(robot, map, &mut pose, 0, Intent::Validate)?;
-            let told = ways.learn(robot, &mut pose, (xs, self.wanted), memory, measured)?;
+            if !ways.learn(robot, &mut pose, (xs, self.wanted), memory, measured)? {
+                return Ok(Thorough::Undecided(pose));
+            }
             nav.go_to(robot, map, &mut pose, v_k, Intent::Validate)?;
             robot.go(pose.relative(map, a), Intent::Validate)?;
             for &(door, _) in self.taken {
@@ -249,6 +288,7 @@ impl Asked<'_> {
             }
             // Door 0 of the frame of xs: the arrival, or at v_u itself the
             // entry-relative door `turn`.
+            let d = robot.degree();
             let frame = if self.taken.is_empty() {
                 (d - self.turn) % d
             } else {
@@ -256,8 +296,8 @@ impl Asked<'_> {
             };
             let (found, b) = ways.identify(robot, xs, self.wanted, frame, memory)?;
             back = b;
-            if found.is_some() || !told {
-                return Ok((found, back));
+            if let Some(yes) = found {
+                return Ok(Thorough::Answer(yes, back));
             }
         }
     }

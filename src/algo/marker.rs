@@ -33,7 +33,7 @@
 //!    the robot does not guess but defers e. It fetches the marker from v_k,
 //!    puts e back in U and takes the closest edge not deferred; e is tried
 //!    again after the next augmentation. If every edge of U is deferred
-//!    twice with S unchanged, the run stops with `Halt::Cannot`.
+//!    with S unchanged, the run stops with `Halt::Cannot`.
 //!    Otherwise loop augmentation, and the robot fetches the marker from v_k.
 //!
 //! Intents: every crossing of steps 1 and 2 is `validate`, the way back to

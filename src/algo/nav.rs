@@ -109,7 +109,7 @@ pub(super) fn greedy<A: Into<Arrival>>(
 /// deferred with S unchanged, each is tried again `thorough`ly (the robot
 /// may spend more to tell); only if every one is deferred again does the
 /// run stop with `Halt::Cannot`.
-pub(super) fn greedy_deferring<A: Into<Arrival>>(
+pub(super) fn greedy_thorough<A: Into<Arrival>>(
     robot: &mut Robot,
     map: Map,
     arrive: impl FnMut(&mut Robot, &mut Map, Half, bool) -> Result<A, Halt>,

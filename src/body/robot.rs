@@ -204,11 +204,6 @@ impl<'s> Robot<'s> {
         self.body.marker_here()
     }
 
-    /// Whether the robot carries the marker.
-    pub fn carries_marker(&self) -> bool {
-        self.body.carries_marker()
-    }
-
     pub fn string_here(&self) -> bool {
         self.body.string_here()
     }

@@ -103,8 +103,13 @@ fn why_not(choice: &Choice, world: &clew::world::World, outcome: &Outcome) -> St
     match clew::distinguish::start_doors_alike(world) {
         Ok(alike) if alike > 1 => format!(
             " (the start looks the same from {alike} of its {} doors to every walk, and a marker \
-             marks a room, not a door; fixed-epsilon's string points at one)",
-            world.degree(world.start())
+             marks a room, not a door; {}'s string points at one)",
+            world.degree(world.start()),
+            if choice.name() == "marker" {
+                "movable-epsilon"
+            } else {
+                "fixed-epsilon"
+            }
         ),
         _ => String::new(),
     }

@@ -67,7 +67,10 @@ pub fn narrate_for(event: &Event, before: &Observer, algorithm: &str) -> String 
         Event::Go {
             door,
             intent: Intent::Validate,
-        } if pebble && act.hypothesis.as_ref().is_some_and(|h| h.outcome.is_some()) => {
+        } if pebble
+            && act.e.is_some()
+            && act.hypothesis.as_ref().is_some_and(|h| h.outcome.is_some()) =>
+        {
             format!("cross door {door} (validate: which door of v_u is e's far end?)")
         }
         _ => narrate_in(event, before, oracle),

@@ -21,8 +21,9 @@ use crate::algo::search::Search;
 use crate::body::{Halt, Robot};
 use std::collections::HashMap;
 
-/// What probes sensed, walked from a known door of `at`: (door, probe)
-/// to what was sensed.
+/// What probes sensed, walked from `at` where the robot knew its frame:
+/// (the map door left by, the relative doors after it) to what was sensed.
+/// Keyed by the walk itself, so a probe read in two frames is walked once.
 #[derive(Debug, Default)]
 pub(in crate::algo) struct Measured(HashMap<(usize, Vec<usize>), Sensed>);
 
@@ -47,7 +48,7 @@ impl Doors<'_> {
                 }
                 let mut by = Vec::with_capacity(xs.len());
                 for &x in xs {
-                    let key = (x, trail.clone());
+                    let key = ((x + trail[0]) % d, trail[1..].to_vec());
                     if let Some(seen) = measured.0.get(&key) {
                         by.push((x, seen.clone()));
                         continue;

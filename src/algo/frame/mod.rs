@@ -199,7 +199,8 @@ impl Doors<'_> {
     }
 
     /// Walks a probe out and back (`validate`), the robot's door 0 at `at`
-    /// being entry-relative door `turn`; returns what it sensed at each step.
+    /// being door `turn` of the frame `trail` is read in; returns what it
+    /// sensed at each step.
     fn probe(&self, robot: &mut Robot, trail: &[usize], turn: usize) -> Result<Sensed, Halt> {
         let d = robot.degree();
         let mut seen = vec![None; trail.len()];
