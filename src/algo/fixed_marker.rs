@@ -20,7 +20,8 @@
 //!   deferred: the robot retraces to v_u, crosses e back to v_k, where it
 //!   knows its frame again, and puts e back in U. It takes the closest edge
 //!   not deferred instead, and tries e again after the next augmentation,
-//!   when S may tell the doors apart.
+//!   when S may tell the doors apart; the hypotheses already refuted for e
+//!   are not tested again (what refuted them still holds).
 //! - once every edge of U is deferred with S unchanged, each is tried
 //!   again thoroughly: where probes through S leave doors alike, the robot
 //!   goes back to v0 by a way it knows, measures probes into U from each
@@ -44,15 +45,19 @@ use super::search::Search;
 use super::{Door, Map, Params, Pose};
 use crate::body::{Halt, Robot};
 use crate::event::{Case, Event, Half, Intent};
+use std::collections::HashMap;
 
 pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
     let map = Map::new(robot.degree());
     robot.place_marker()?;
     let mut search = Search::new();
     let mut measured = Measured::default();
+    // A hypothesis refuted for e stays refuted when e is tried again.
+    let mut refuted: HashMap<Half, Vec<Half>> = HashMap::new();
     greedy_thorough(robot, map, |robot, map, e, thorough| {
         let measured = thorough.then_some(&mut measured);
-        validate(robot, map, &mut search, e, measured)
+        let refuted = refuted.entry(e).or_default();
+        validate(robot, map, &mut search, (e, refuted), measured)
     })
 }
 
@@ -60,11 +65,12 @@ fn validate(
     robot: &mut Robot,
     map: &mut Map,
     search: &mut Search,
-    e: Half,
+    (e, refuted): (Half, &mut Vec<Half>),
     mut thorough: Option<&mut Measured>,
 ) -> Result<Arrival, Halt> {
     search.tree(map, 0);
-    let hypotheses = hypotheses(map, search);
+    let mut hypotheses = hypotheses(map, search);
+    hypotheses.retain(|h| !refuted.contains(h));
     let of = hypotheses.len() as u32;
     let d0 = map.degree(0);
     // The entry-relative index of the robot's door 0 at v_u.
@@ -162,6 +168,7 @@ fn validate(
             case,
             after: taken.len() as u32,
         })?;
+        refuted.push(h);
         turn = back_to_v_u(robot, &taken, (back, turn), Intent::Retrace)?;
     }
     let degree = robot.degree();
