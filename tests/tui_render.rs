@@ -314,7 +314,7 @@ fn fixed_epsilon_on_the_triangle_by_hand() {
         "e(v0,0) (v0,1)",
         "degree 2 · door 0 = entry door, clockwise",
         "tied end not here",
-        "h1 of 1 = (v0, door 1): test path [1]",
+        "h1 of 1 = (v0, door 1): no walk → in by",
         "h1 = (v0, door 1) rejected: no string, or",
         "explore        1",
     ] {

@@ -105,10 +105,19 @@ fn narrate_in(event: &Event, before: &Observer, oracle: &str) -> String {
         Event::PlaceMarker => "put the marker down here".to_string(),
         Event::TakeMarker => "pick the marker up".to_string(),
         Event::Explore { e } => format!("explore e = {e}"),
-        Event::Test { k, of, h, path } => {
-            let doors: Vec<String> = path.iter().map(u32::to_string).collect();
-            format!("h{k} of {of} = {h}: test path [{}]", doors.join(" "))
-        }
+        // The path's last door is not walked: it is the door of v0 the
+        // robot should come in by.
+        Event::Test { k, of, h, path } => match path.split_last() {
+            Some((arrive, [])) => format!("h{k} of {of} = {h}: no walk → in by door {arrive}"),
+            Some((arrive, walk)) => {
+                let doors: Vec<String> = walk.iter().map(u32::to_string).collect();
+                format!(
+                    "h{k} of {of} = {h}: walk [{}] → in by door {arrive}",
+                    doors.join(" ")
+                )
+            }
+            None => format!("h{k} of {of} = {h}"),
+        },
         Event::Reject { case, after } => {
             let why = match case {
                 Case::StringEarly => format!("{oracle} met after {after} {}", steps(*after)),
