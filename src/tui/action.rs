@@ -34,6 +34,17 @@ pub enum Action {
     Help,
     LogUp,
     LogDown,
+    /// `z` / `Z`: the world pane closer / farther.
+    ZoomIn,
+    ZoomOut,
+    /// Pan the world pane by a quarter of it: (columns, rows), signs only.
+    Pan(i8, i8),
+    /// `f`: keep the robot centred while zoomed.
+    ToggleFollow,
+    /// `n`: vertex numbers on or off.
+    ToggleLabels,
+    /// `i`: start typing a map vertex number to inspect.
+    Inspect,
     Quit,
 }
 
@@ -46,7 +57,7 @@ pub fn for_key(key: KeyEvent, mode: &Mode, help: bool) -> Option<Action> {
     if key.modifiers.contains(KeyModifiers::CONTROL) && key.code == KeyCode::Char('c') {
         return Some(Action::Quit);
     }
-    if let Mode::GoTo(_) = mode {
+    if let Mode::GoTo(_) | Mode::Inspect(_) = mode {
         return match key.code {
             KeyCode::Char(c @ '0'..='9') => Some(Action::Digit(c as u8 - b'0')),
             KeyCode::Backspace => Some(Action::Erase),
@@ -59,8 +70,26 @@ pub fn for_key(key: KeyEvent, mode: &Mode, help: bool) -> Option<Action> {
     if help && matches!(key.code, KeyCode::Esc) {
         return Some(Action::Cancel);
     }
+    if key.modifiers.contains(KeyModifiers::SHIFT) {
+        match key.code {
+            KeyCode::Left => return Some(Action::Pan(-1, 0)),
+            KeyCode::Right => return Some(Action::Pan(1, 0)),
+            KeyCode::Up => return Some(Action::Pan(0, -1)),
+            KeyCode::Down => return Some(Action::Pan(0, 1)),
+            _ => {}
+        }
+    }
     Some(match key.code {
         KeyCode::Char(' ') => Action::TogglePlay,
+        KeyCode::Char('z') => Action::ZoomIn,
+        KeyCode::Char('Z') => Action::ZoomOut,
+        KeyCode::Char('H') => Action::Pan(-1, 0),
+        KeyCode::Char('L') => Action::Pan(1, 0),
+        KeyCode::Char('K') => Action::Pan(0, -1),
+        KeyCode::Char('J') => Action::Pan(0, 1),
+        KeyCode::Char('f') => Action::ToggleFollow,
+        KeyCode::Char('n') => Action::ToggleLabels,
+        KeyCode::Char('i') => Action::Inspect,
         KeyCode::Right | KeyCode::Char('l') => Action::Forward,
         KeyCode::Left | KeyCode::Char('h') => Action::Back,
         KeyCode::Char(']') => Action::NextEvent,

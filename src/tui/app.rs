@@ -9,12 +9,15 @@
 
 use super::action::Action;
 use super::layout;
+use super::map_view::{MapView, Placed};
+use super::view::WorldView;
 use crate::algo::Choice;
 use crate::event::Event;
 use crate::replay::{Contradiction, Observer, Timeline};
 use crate::run::{Live, Outcome};
 use crate::scenario::Scenario;
 use crate::trace::Trace;
+use std::cell::RefCell;
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::TryRecvError;
 use std::time::{Duration, Instant};
@@ -42,6 +45,8 @@ pub enum Mode {
     Normal,
     /// `g` was pressed; the digits typed so far.
     GoTo(String),
+    /// `i` was pressed: the map vertex to inspect, as typed so far.
+    Inspect(String),
 }
 
 /// What was run: enough to name it and to save it.
@@ -88,6 +93,20 @@ pub struct App {
     save_dir: PathBuf,
     /// A typical edge length at those positions, for drawing self-loops.
     pub(crate) unit: f64,
+    /// Zoom, pan, follow and labels of the world pane.
+    pub(crate) world_view: WorldView,
+    /// The robot's map laid out augmentation by augmentation (a memo: the
+    /// picture depends only on the run and the step).
+    map_view: RefCell<MapView>,
+    /// The map vertex whose knowledge the Sets panel shows instead.
+    pub(crate) inspected: Option<usize>,
+    /// The screen the last frame was drawn on.
+    pub(crate) screen: ratatui::layout::Rect,
+    /// Where a mouse drag was last seen.
+    pub(crate) drag: Option<ratatui::layout::Position>,
+    /// For each world edge (in `World::edges` order), whether it is drawn
+    /// bent because a straight line would pass through another vertex.
+    bent: Vec<bool>,
 }
 
 impl App {
@@ -96,6 +115,8 @@ impl App {
         let length = run.choice.string();
         let positions = layout::positions(&world, run.scenario.positions.as_ref());
         let unit = layout::typical_edge(&world, &positions);
+        let ends: Vec<(usize, usize)> = world.edges().map(|(v, _, e)| (v, e.vertex)).collect();
+        let bent = super::widgets::world::scene::through_vertex(&positions, &ends, unit);
         let timeline = Timeline::new(std::sync::Arc::clone(&world), length);
         let obs = timeline.at(0);
         App {
@@ -126,6 +147,12 @@ impl App {
             event_cap: LIVE_EVENT_CAP,
             save_dir: PathBuf::from("traces"),
             unit,
+            world_view: WorldView::default(),
+            map_view: RefCell::new(MapView::default()),
+            inspected: None,
+            screen: ratatui::layout::Rect::new(0, 0, 120, 40),
+            drag: None,
+            bent,
         }
     }
 
@@ -329,6 +356,54 @@ impl App {
         self.help
     }
 
+    pub(crate) fn bent_edges(&self) -> &[bool] {
+        &self.bent
+    }
+
+    pub fn world_view(&self) -> &WorldView {
+        &self.world_view
+    }
+
+    /// The map vertex being inspected, if any.
+    pub fn inspected(&self) -> Option<usize> {
+        self.inspected.filter(|&v| v < self.obs.map().n())
+    }
+
+    /// S's drawing positions at this step (see `map_view`).
+    pub fn map_layout(&self) -> Placed {
+        let done = self.obs.activity().augmentations as usize;
+        if let Some(p) = self.map_view.borrow_mut().placed(&self.timeline, done) {
+            return p;
+        }
+        // Too large for the chain: breadth-first rows of the map as it is.
+        let map = self.obs.map();
+        let pos = layout::layers(
+            map.n(),
+            |v| {
+                map.doors_of(v)
+                    .iter()
+                    .filter_map(|d| match d {
+                        crate::algo::Door::To(t) => Some(t.v as usize),
+                        _ => None,
+                    })
+                    .collect()
+            },
+            0,
+        );
+        let stubs = (0..map.n())
+            .map(|v| {
+                let d = map.degree(v).max(1) as f64;
+                (0..map.degree(v))
+                    .map(|i| {
+                        let a = std::f64::consts::TAU * i as f64 / d;
+                        (pos[v].0 + 0.35 * a.sin(), pos[v].1 + 0.35 * a.cos())
+                    })
+                    .collect()
+            })
+            .collect();
+        Placed { pos, stubs }
+    }
+
     /// The position of step k (see the module comment).
     fn settled(&self, k: usize) -> usize {
         if k < self.total() {
@@ -442,7 +517,10 @@ impl App {
     }
 
     pub fn update(&mut self, action: Action) {
-        if !matches!(action, Action::Digit(_) | Action::Erase | Action::GoTo) {
+        if !matches!(
+            action,
+            Action::Digit(_) | Action::Erase | Action::GoTo | Action::Inspect
+        ) {
             self.status = None;
         }
         match action {
@@ -473,18 +551,31 @@ impl App {
                 self.playing = false;
                 self.mode = Mode::GoTo(String::new());
             }
+            Action::Inspect => self.mode = Mode::Inspect(String::new()),
             Action::Digit(d) => {
-                if let Mode::GoTo(s) = &mut self.mode
+                if let Mode::GoTo(s) | Mode::Inspect(s) = &mut self.mode
                     && s.len() < 12
                 {
                     s.push(char::from(b'0' + d));
                 }
             }
             Action::Erase => {
-                if let Mode::GoTo(s) = &mut self.mode {
+                if let Mode::GoTo(s) | Mode::Inspect(s) = &mut self.mode {
                     s.pop();
                 }
             }
+            Action::Submit if matches!(self.mode, Mode::Inspect(_)) => {
+                if let Mode::Inspect(s) = std::mem::replace(&mut self.mode, Mode::Normal)
+                    && let Ok(v) = s.parse::<usize>()
+                {
+                    self.inspect(v);
+                }
+            }
+            Action::ZoomIn
+            | Action::ZoomOut
+            | Action::Pan(..)
+            | Action::ToggleFollow
+            | Action::ToggleLabels => self.world_action(action),
             Action::Submit => {
                 if let Mode::GoTo(s) = std::mem::replace(&mut self.mode, Mode::Normal)
                     && let Ok(k) = s.parse::<usize>()
@@ -502,6 +593,7 @@ impl App {
             Action::Cancel => {
                 self.mode = Mode::Normal;
                 self.help = false;
+                self.inspected = None;
             }
             Action::ToggleView => {
                 self.view = match self.view {

@@ -9,12 +9,15 @@ pub mod app;
 pub mod cast;
 pub mod compare;
 pub use crate::layout;
+pub mod map_view;
 pub mod reading;
 pub mod save;
 pub mod style;
 pub mod term;
-mod ui;
+pub mod ui;
+pub mod view;
 pub mod widgets;
+mod world_input;
 
 pub use action::Action;
 pub use app::{App, Run, View};

@@ -10,7 +10,7 @@ use super::app::App;
 use ratatui::Terminal;
 use ratatui::backend::Backend;
 use ratatui::buffer::Buffer;
-use ratatui::crossterm::event::{self, Event, KeyEvent};
+use ratatui::crossterm::event::{self, Event, KeyEvent, MouseEvent};
 use ratatui::layout::Rect;
 use ratatui::widgets::Widget;
 use std::time::{Duration, Instant};
@@ -25,6 +25,10 @@ pub trait Screen {
     fn busy(&self) -> bool;
     fn quitting(&self) -> bool;
     fn key(&mut self, key: KeyEvent);
+    /// A mouse event; the screen is the size `resize` last gave.
+    fn mouse(&mut self, _ev: MouseEvent) {}
+    /// The size the next frame is drawn at.
+    fn resize(&mut self, _area: Rect) {}
     fn draw(&self, area: Rect, buf: &mut Buffer);
 }
 
@@ -49,6 +53,14 @@ impl Screen for App {
         if let Some(a) = action::for_key(key, self.mode(), self.help_shown()) {
             self.update(a);
         }
+    }
+
+    fn mouse(&mut self, ev: MouseEvent) {
+        App::mouse(self, ev)
+    }
+
+    fn resize(&mut self, area: Rect) {
+        App::resize(self, area)
     }
 
     fn draw(&self, area: Rect, buf: &mut Buffer) {
@@ -81,6 +93,8 @@ where
         let now = Instant::now();
         app.tick(now - last);
         last = now;
+        let size = terminal.size()?;
+        app.resize(Rect::new(0, 0, size.width, size.height));
         terminal.draw(|frame| {
             let area = frame.area();
             app.draw(area, frame.buffer_mut())
@@ -89,11 +103,13 @@ where
         // Take every key already typed (a held key repeats), then draw again.
         while let Some(ev) = poll(wait)? {
             wait = Duration::ZERO;
-            if let Event::Key(key) = ev {
-                app.key(key);
-                if app.quitting() {
-                    break;
-                }
+            match ev {
+                Event::Key(key) => app.key(key),
+                Event::Mouse(m) => app.mouse(m),
+                _ => {}
+            }
+            if app.quitting() {
+                break;
             }
         }
     }
@@ -105,6 +121,7 @@ struct Restore;
 
 impl Drop for Restore {
     fn drop(&mut self) {
+        let _ = ratatui::crossterm::execute!(std::io::stdout(), event::DisableMouseCapture);
         ratatui::restore();
     }
 }
@@ -115,6 +132,8 @@ impl Drop for Restore {
 pub fn run_in_terminal(app: &mut impl Screen) -> Result<(), LoopError> {
     let mut terminal = ratatui::try_init()?;
     let _restore = Restore;
+    // The wheel, clicks and drags; every one of them has a key as well.
+    ratatui::crossterm::execute!(std::io::stdout(), event::EnableMouseCapture)?;
     run_loop(&mut terminal, app, |timeout| {
         if event::poll(timeout)? {
             Ok(Some(event::read()?))

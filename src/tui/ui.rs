@@ -11,6 +11,71 @@ use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 pub const MIN_WIDTH: u16 = 80;
 pub const MIN_HEIGHT: u16 = 24;
 
+/// Where each panel goes on a screen of `area`: one function for drawing and
+/// for the mouse, so a click lands on the panel drawn there.
+pub struct Areas {
+    pub inner: Rect,
+    pub world: Rect,
+    pub sets: Rect,
+    pub costs: Rect,
+    pub hypothesis: Rect,
+    /// The Senses panel, or the pseudocode in its place.
+    pub senses: Rect,
+    pub log: Rect,
+    pub bar: Rect,
+    pub keys: Rect,
+}
+
+pub fn areas(app: &App, area: Rect) -> Areas {
+    let inner = Block::bordered().inner(area);
+    let [main, bar, keys] = Layout::vertical([
+        Constraint::Fill(1),
+        Constraint::Length(2),
+        Constraint::Length(1),
+    ])
+    .areas(inner);
+    // The pseudocode's lines want a little more room than the log's.
+    let right_width = if app.pseudocode_shown() {
+        (main.width / 2).clamp(38, 64)
+    } else {
+        (main.width * 9 / 20).clamp(38, 60)
+    };
+    let [left, right] =
+        Layout::horizontal([Constraint::Fill(1), Constraint::Length(right_width)]).areas(main);
+    let bottom = 9.min(left.height / 3);
+    let [world, lower] =
+        Layout::vertical([Constraint::Fill(1), Constraint::Length(bottom)]).areas(left);
+    let [sets, costs] =
+        Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(lower);
+    // The pseudocode takes the Senses panel's place and most of the log's.
+    let [hypothesis, senses, log] = if app.pseudocode_shown() {
+        Layout::vertical([
+            Constraint::Length(7),
+            Constraint::Fill(1),
+            Constraint::Length(6),
+        ])
+        .areas(right)
+    } else {
+        Layout::vertical([
+            Constraint::Length(7),
+            Constraint::Length(7),
+            Constraint::Fill(1),
+        ])
+        .areas(right)
+    };
+    Areas {
+        inner,
+        world,
+        sets,
+        costs,
+        hypothesis,
+        senses,
+        log,
+        bar,
+        keys,
+    }
+}
+
 impl Widget for &App {
     fn render(self, area: Rect, buf: &mut Buffer) {
         if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
@@ -26,60 +91,26 @@ impl Widget for &App {
                 super::style::bold(),
             )));
         }
-        let inner = outer.inner(area);
         outer.render(area, buf);
-
-        let [main, bar, keys] = Layout::vertical([
-            Constraint::Fill(1),
-            Constraint::Length(2),
-            Constraint::Length(1),
-        ])
-        .areas(inner);
-        // The pseudocode's lines want a little more room than the log's.
-        let right_width = if self.pseudocode_shown() {
-            (main.width / 2).clamp(38, 64)
+        let a = areas(self, area);
+        widgets::world::render(self, a.world, buf);
+        if self.inspected().is_some() {
+            widgets::inspect::render(self, a.sets, buf);
         } else {
-            (main.width * 9 / 20).clamp(38, 60)
-        };
-        let [left, right] =
-            Layout::horizontal([Constraint::Fill(1), Constraint::Length(right_width)]).areas(main);
-        let bottom = 9.min(left.height / 3);
-        let [world, lower] =
-            Layout::vertical([Constraint::Fill(1), Constraint::Length(bottom)]).areas(left);
-        let [sets, costs] =
-            Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)])
-                .areas(lower);
-        // The pseudocode takes the Senses panel's place and most of the log's.
-        let [hypothesis, senses, log] = if self.pseudocode_shown() {
-            Layout::vertical([
-                Constraint::Length(7),
-                Constraint::Fill(1),
-                Constraint::Length(6),
-            ])
-            .areas(right)
-        } else {
-            Layout::vertical([
-                Constraint::Length(7),
-                Constraint::Length(7),
-                Constraint::Fill(1),
-            ])
-            .areas(right)
-        };
-
-        widgets::world::render(self, world, buf);
-        widgets::sets::render(self, sets, buf);
-        widgets::costs::render(self, costs, buf);
-        widgets::hypothesis::render(self, hypothesis, buf);
-        if self.pseudocode_shown() {
-            widgets::pseudocode::render(self, senses, buf);
-        } else {
-            widgets::senses::render(self, senses, buf);
+            widgets::sets::render(self, a.sets, buf);
         }
-        widgets::log::render(self, log, buf);
-        widgets::timeline::render(self, bar, buf);
-        widgets::keys::render(self, keys, buf);
+        widgets::costs::render(self, a.costs, buf);
+        widgets::hypothesis::render(self, a.hypothesis, buf);
+        if self.pseudocode_shown() {
+            widgets::pseudocode::render(self, a.senses, buf);
+        } else {
+            widgets::senses::render(self, a.senses, buf);
+        }
+        widgets::log::render(self, a.log, buf);
+        widgets::timeline::render(self, a.bar, buf);
+        widgets::keys::render(self, a.keys, buf);
         if self.help_shown() {
-            widgets::help::render(self, inner, buf);
+            widgets::help::render(self, a.inner, buf);
         }
     }
 }

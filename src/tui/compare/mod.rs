@@ -190,7 +190,12 @@ impl Compare {
             | Action::PrevEvent
             | Action::Home
             | Action::End
-            | Action::ToggleView => {
+            | Action::ToggleView
+            | Action::ZoomIn
+            | Action::ZoomOut
+            | Action::Pan(..)
+            | Action::ToggleFollow
+            | Action::ToggleLabels => {
                 for side in &mut self.sides {
                     side.update(action);
                 }
@@ -229,7 +234,7 @@ impl Compare {
             Action::TogglePseudocode => self.pseudocode = !self.pseudocode,
             Action::Save => self.save(),
             Action::Help => self.help = !self.help,
-            Action::LogUp | Action::LogDown => {}
+            Action::LogUp | Action::LogDown | Action::Inspect => {}
             Action::Quit => self.quit = true,
         }
     }

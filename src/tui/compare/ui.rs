@@ -141,7 +141,7 @@ fn key_line(c: &Compare, area: Rect, buf: &mut Buffer) {
             Span::styled(format!("{digits}_"), style::touched()),
             Span::raw("   (Enter goes, Esc cancels)"),
         ]),
-        Mode::Normal => widgets::keys::line(KEY_LINE, area.width),
+        Mode::Normal | Mode::Inspect(_) => widgets::keys::line(KEY_LINE, area.width),
     };
     Paragraph::new(line).render(area, buf);
 }

@@ -31,6 +31,14 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
                 app.total()
             )),
         ]),
+        Mode::Inspect(digits) => Line::from(vec![
+            Span::styled(" inspect map vertex: v", style::bold()),
+            Span::styled(format!("{digits}_"), style::touched()),
+            Span::raw(format!(
+                "   (v0 to v{}; Enter shows it, Esc cancels)",
+                app.observer().map().n().saturating_sub(1)
+            )),
+        ]),
         Mode::Normal => line(KEYS, area.width),
     };
     Paragraph::new(line).render(area, buf);

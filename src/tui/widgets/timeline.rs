@@ -59,3 +59,18 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     ];
     Paragraph::new(lines).render(area, buf);
 }
+
+/// The bar's width in cells within `area`, as `render` draws it, so a click
+/// can be mapped back to a step.
+pub fn bar_width(app: &App, area: Rect) -> usize {
+    let info = format!(
+        " step {} / {}{} · {}",
+        app.step(),
+        app.total(),
+        if app.running() { "…" } else { "" },
+        play_state(app)
+    );
+    usize::from(area.width)
+        .saturating_sub(info.chars().count() + 2)
+        .max(10)
+}
