@@ -147,6 +147,22 @@ impl Map {
         &self.doors[self.first[v] as usize..self.first[v + 1] as usize]
     }
 
+    /// S as a plain rotation system for drawing (`crate::layout::map`): a
+    /// door in U or under exploration is open.
+    pub fn rotation(&self) -> crate::layout::map::Rotation {
+        (0..self.n())
+            .map(|v| {
+                self.doors_of(v)
+                    .iter()
+                    .map(|d| match d {
+                        Door::To(t) => Some((t.v as usize, t.door as usize)),
+                        Door::Open | Door::Taken => None,
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
     fn index(&self, h: Half) -> usize {
         assert!(
             (h.door as usize) < self.degree(h.v as usize),

@@ -1,6 +1,11 @@
 //! Positions for graphs that come without any: a deterministic layout, so the
 //! same graph is always drawn the same way.
 
+mod angles;
+mod faces;
+pub mod map;
+mod plane;
+
 use crate::world::World;
 use std::collections::VecDeque;
 

@@ -1,0 +1,336 @@
+//! The ideal drawing of a map: an angle for every corner, then door
+//! directions along a breadth-first tree, then positions that fit those
+//! directions with unit edges as well as they can.
+//!
+//! Angles are the least-squares closest to their targets (90° in a 4-face,
+//! (k - 2)·180/k in a closed k-face) under the constraints that make a
+//! drawing close up: the corners of a vertex sum to 360°, the corners of a
+//! closed inner face to (k - 2)·180°. A lattice, holes and all, meets every
+//! target with unit edges, so it comes out as an exact grid.
+
+use super::faces::Faces;
+use super::map::Rotation;
+use std::collections::VecDeque;
+use std::f64::consts::{PI, TAU};
+
+/// Corner angles in radians, indexed like `Faces::face`.
+pub fn corner_angles(rot: &Rotation, faces: &Faces) -> Vec<f64> {
+    let n = rot.len();
+    let corners = faces.face.len();
+    let complete = !faces.open.iter().any(|&o| o);
+    // In a complete map one face is the outside; the longest looks most like it.
+    let outer = if complete {
+        (0..faces.count()).max_by_key(|&f| (faces.len[f], usize::MAX - f))
+    } else {
+        None
+    };
+    let mut target = vec![0.0; corners];
+    let mut weight = vec![0.0; corners];
+    for v in 0..n {
+        let d = rot[v].len();
+        let mut fixed = 0.0;
+        let mut free = 0;
+        for i in 0..d {
+            let c = faces.corner(v, i);
+            let f = faces.face[c];
+            let k = faces.len[f] as f64;
+            if faces.open[f] {
+                free += 1;
+            } else if Some(f) == outer {
+                target[c] = (k + 2.0) * PI / k;
+                weight[c] = 0.01;
+            } else {
+                target[c] = ((k - 2.0) * PI / k).max(0.1);
+                weight[c] = if k <= 4.0 { 1.0 } else { (4.0 / k).powi(2) };
+                fixed += target[c];
+            }
+        }
+        // Open corners share what the closed ones leave of the full turn.
+        let share = ((TAU - fixed) / free.max(1) as f64).max(0.2);
+        for i in 0..d {
+            let c = faces.corner(v, i);
+            if faces.open[faces.face[c]] {
+                target[c] = share;
+                weight[c] = 0.01;
+            }
+        }
+    }
+    // Constraint rows: one per vertex with corners, one per closed inner face.
+    let mut row_of_face = vec![usize::MAX; faces.count()];
+    let mut rows = n;
+    let mut rhs: Vec<f64> = vec![TAU; n];
+    for f in 0..faces.count() {
+        if !faces.open[f] && Some(f) != outer {
+            row_of_face[f] = rows;
+            rows += 1;
+            rhs.push((faces.len[f] as f64 - 2.0) * PI);
+        }
+    }
+    let vertex_of: Vec<usize> = (0..n)
+        .flat_map(|v| std::iter::repeat_n(v, rot[v].len()))
+        .collect();
+    let active: Vec<bool> = (0..rows).map(|r| r >= n || !rot[r].is_empty()).collect();
+    // A·x: each row sums its corners.
+    let apply_a = |x: &[f64], out: &mut [f64]| {
+        out.iter_mut().for_each(|o| *o = 0.0);
+        for c in 0..corners {
+            out[vertex_of[c]] += x[c];
+            let r = row_of_face[faces.face[c]];
+            if r != usize::MAX {
+                out[r] += x[c];
+            }
+        }
+    };
+    let apply_at = |l: &[f64], out: &mut [f64]| {
+        for c in 0..corners {
+            let r = row_of_face[faces.face[c]];
+            out[c] = l[vertex_of[c]] + if r != usize::MAX { l[r] } else { 0.0 };
+        }
+    };
+    let mut tmp = vec![0.0; corners];
+    let mut mul = |l: &[f64], out: &mut [f64]| {
+        apply_at(l, &mut tmp);
+        for c in 0..corners {
+            tmp[c] /= weight[c];
+        }
+        apply_a(&tmp, out);
+        for r in 0..rows {
+            if !active[r] {
+                out[r] = l[r];
+            }
+        }
+    };
+    let mut b = vec![0.0; rows];
+    apply_a(&target, &mut b);
+    for r in 0..rows {
+        b[r] = if active[r] { rhs[r] - b[r] } else { 0.0 };
+    }
+    let lambda = conjugate_gradient(&mut mul, &b, vec![0.0; rows], 1e-10, 4 * rows + 50);
+    let mut theta = vec![0.0; corners];
+    apply_at(&lambda, &mut theta);
+    for c in 0..corners {
+        theta[c] = target[c] + theta[c] / weight[c];
+    }
+    // Keep every corner open so each door has a direction of its own.
+    for v in 0..n {
+        let range = faces.first[v]..faces.first[v + 1];
+        let min = 0.05;
+        let sum: f64 = theta[range.clone()].iter().map(|t| t.max(min)).sum();
+        for t in &mut theta[range] {
+            *t = t.max(min) * TAU / sum;
+        }
+    }
+    theta
+}
+
+/// Solves M x = b for a symmetric positive definite M given as a product.
+pub fn conjugate_gradient(
+    mul: &mut dyn FnMut(&[f64], &mut [f64]),
+    b: &[f64],
+    mut x: Vec<f64>,
+    tol: f64,
+    max_iter: usize,
+) -> Vec<f64> {
+    let len = b.len();
+    let mut ax = vec![0.0; len];
+    mul(&x, &mut ax);
+    let mut r: Vec<f64> = (0..len).map(|i| b[i] - ax[i]).collect();
+    let mut p = r.clone();
+    let mut rr: f64 = r.iter().map(|v| v * v).sum();
+    let scale = b.iter().map(|v| v * v).sum::<f64>().max(1.0);
+    let mut ap = vec![0.0; len];
+    for _ in 0..max_iter {
+        if rr <= tol * tol * scale {
+            break;
+        }
+        mul(&p, &mut ap);
+        let pap: f64 = p.iter().zip(&ap).map(|(a, b)| a * b).sum();
+        if pap.abs() < 1e-300 {
+            break;
+        }
+        let alpha = rr / pap;
+        for i in 0..len {
+            x[i] += alpha * p[i];
+            r[i] -= alpha * ap[i];
+        }
+        let next: f64 = r.iter().map(|v| v * v).sum();
+        let beta = next / rr;
+        rr = next;
+        for i in 0..len {
+            p[i] = r[i] + beta * p[i];
+        }
+    }
+    x
+}
+
+/// Door directions (radians, x east, y north) turned out along a breadth-first
+/// tree from vertex 0, whose door 0 points north; vertices the tree does not
+/// reach (a map that is not connected) start their own tree pointing north.
+pub fn door_directions(rot: &Rotation, faces: &Faces, theta: &[f64]) -> Vec<Vec<f64>> {
+    let n = rot.len();
+    let mut dir: Vec<Vec<f64>> = vec![Vec::new(); n];
+    let set = |dir: &mut Vec<Vec<f64>>, v: usize, j: usize, a: f64| {
+        let d = rot[v].len();
+        let mut at = vec![0.0; d];
+        at[j] = a;
+        for k in 1..d {
+            let i = (j + k) % d;
+            let prev = (i + d - 1) % d;
+            at[i] = at[prev] - theta[faces.corner(v, prev)];
+        }
+        dir[v] = at;
+    };
+    let mut seen = vec![false; n];
+    for root in 0..n {
+        if seen[root] {
+            continue;
+        }
+        seen[root] = true;
+        if !rot[root].is_empty() {
+            set(&mut dir, root, 0, PI / 2.0);
+        }
+        let mut queue = VecDeque::from([root]);
+        while let Some(v) = queue.pop_front() {
+            for i in 0..rot[v].len() {
+                if let Some((w, j)) = rot[v][i]
+                    && !seen[w]
+                {
+                    seen[w] = true;
+                    let a = dir[v][i] + PI;
+                    set(&mut dir, w, j, a);
+                    queue.push_back(w);
+                }
+            }
+        }
+    }
+    dir
+}
+
+/// Positions whose edges best match the directions with unit length
+/// (least squares, vertex 0 at the origin), started from the tree's.
+pub fn fit_positions(rot: &Rotation, dir: &[Vec<f64>]) -> Vec<(f64, f64)> {
+    let n = rot.len();
+    let mut pos = vec![(f64::NAN, f64::NAN); n];
+    let mut edges: Vec<(usize, usize, f64, f64)> = Vec::new();
+    for v in 0..n {
+        for (i, d) in rot[v].iter().enumerate() {
+            if let Some((w, j)) = *d
+                && v != w
+                && (v, i) < (w, j)
+            {
+                let (a, b) = (dir[v][i], dir[w][j] + PI);
+                let (mut x, mut y) = (a.cos() + b.cos(), a.sin() + b.sin());
+                let len = (x * x + y * y).sqrt();
+                if len < 1e-6 {
+                    (x, y) = (a.cos(), a.sin());
+                } else {
+                    (x, y) = (x / len, y / len);
+                }
+                edges.push((v, w, x, y));
+            }
+        }
+    }
+    // The tree's own positions, the starting point.
+    let mut adj: Vec<Vec<(usize, f64, f64)>> = vec![Vec::new(); n];
+    for &(v, w, x, y) in &edges {
+        adj[v].push((w, x, y));
+        adj[w].push((v, -x, -y));
+    }
+    let mut origin = 0.0;
+    for root in 0..n {
+        if !pos[root].0.is_nan() {
+            continue;
+        }
+        pos[root] = (origin, 0.0);
+        let mut queue = VecDeque::from([root]);
+        while let Some(v) = queue.pop_front() {
+            for &(w, x, y) in &adj[v] {
+                if pos[w].0.is_nan() {
+                    pos[w] = (pos[v].0 + x, pos[v].1 + y);
+                    queue.push_back(w);
+                }
+            }
+        }
+        origin += 2.0;
+    }
+    let roots: Vec<bool> = {
+        let mut r = vec![false; n];
+        let mut seen = vec![false; n];
+        for s in 0..n {
+            if !seen[s] {
+                r[s] = true;
+                let mut stack = vec![s];
+                seen[s] = true;
+                while let Some(v) = stack.pop() {
+                    for &(w, _, _) in &adj[v] {
+                        if !seen[w] {
+                            seen[w] = true;
+                            stack.push(w);
+                        }
+                    }
+                }
+            }
+        }
+        r
+    };
+    let mul = |x: &[f64], out: &mut [f64]| {
+        for v in 0..n {
+            out[v] = if roots[v] {
+                x[v]
+            } else {
+                adj[v].iter().map(|&(w, _, _)| x[v] - x[w]).sum()
+            };
+        }
+    };
+    for axis in 0..2 {
+        let b: Vec<f64> = (0..n)
+            .map(|v| {
+                if roots[v] {
+                    if axis == 0 { pos[v].0 } else { pos[v].1 }
+                } else {
+                    // Edges point away from v: p_v - p_w should be -d.
+                    adj[v]
+                        .iter()
+                        .map(|&(_, x, y)| -(if axis == 0 { x } else { y }))
+                        .sum()
+                }
+            })
+            .collect();
+        // Roots stay where the tree put them; their rows pin them.
+        let mut b = b;
+        for v in 0..n {
+            if !roots[v] {
+                for &(w, _, _) in &adj[v] {
+                    if roots[w] {
+                        b[v] += if axis == 0 { pos[w].0 } else { pos[w].1 };
+                    }
+                }
+            }
+        }
+        let mut mul_free = |x: &[f64], out: &mut [f64]| {
+            mul(x, out);
+            for v in 0..n {
+                if !roots[v] {
+                    for &(w, _, _) in &adj[v] {
+                        if roots[w] {
+                            out[v] += x[w];
+                        }
+                    }
+                }
+            }
+        };
+        let start: Vec<f64> = pos
+            .iter()
+            .map(|p| if axis == 0 { p.0 } else { p.1 })
+            .collect();
+        let x = conjugate_gradient(&mut mul_free, &b, start, 1e-9, 2 * n + 20);
+        for v in 0..n {
+            if axis == 0 {
+                pos[v].0 = x[v];
+            } else {
+                pos[v].1 = x[v];
+            }
+        }
+    }
+    pos
+}

@@ -1,0 +1,173 @@
+//! The faces of a rotation system, traced with open doors as pendant stubs.
+//! Corner (v, i) lies between door i and door i + 1 of v, clockwise; every
+//! corner belongs to exactly one face.
+
+use super::map::Rotation;
+
+pub struct Faces {
+    /// `first[v]..first[v + 1]` index v's corners (and darts) in flat tables.
+    pub first: Vec<usize>,
+    /// The face of each corner.
+    pub face: Vec<usize>,
+    /// Corners in each face, in walking order.
+    pub len: Vec<usize>,
+    /// Whether a face holds an open door: its boundary is not known yet.
+    pub open: Vec<bool>,
+}
+
+impl Faces {
+    pub fn trace(rot: &Rotation) -> Faces {
+        let mut first = Vec::with_capacity(rot.len() + 1);
+        first.push(0);
+        for doors in rot {
+            first.push(first.last().unwrap() + doors.len());
+        }
+        let total = *first.last().unwrap();
+        let mut face = vec![usize::MAX; total];
+        let (mut len, mut open) = (Vec::new(), Vec::new());
+        // Corner (v, i - 1) is the one walked through on entering dart (v, i).
+        let next = |v: usize, i: usize| -> (usize, usize) {
+            match rot[v][i] {
+                Some((w, j)) => (w, (j + 1) % rot[w].len()),
+                None => (v, (i + 1) % rot[v].len()),
+            }
+        };
+        for v in 0..rot.len() {
+            let d = rot[v].len();
+            for i in 0..d {
+                if face[first[v] + (i + d - 1) % d] != usize::MAX {
+                    continue;
+                }
+                let f = len.len();
+                let (mut k, mut is_open) = (0, false);
+                let (mut x, mut y) = (v, i);
+                loop {
+                    let dx = rot[x].len();
+                    face[first[x] + (y + dx - 1) % dx] = f;
+                    k += 1;
+                    is_open |= rot[x][y].is_none();
+                    (x, y) = next(x, y);
+                    if (x, y) == (v, i) {
+                        break;
+                    }
+                }
+                len.push(k);
+                open.push(is_open);
+            }
+        }
+        Faces {
+            first,
+            face,
+            len,
+            open,
+        }
+    }
+
+    pub fn count(&self) -> usize {
+        self.len.len()
+    }
+
+    pub fn corner(&self, v: usize, i: usize) -> usize {
+        self.first[v] + i
+    }
+}
+
+/// Euler's formula on the map (stubs add a vertex and an edge each, so they
+/// cancel out); a map that is not connected counts its components.
+pub fn genus(rot: &Rotation) -> usize {
+    if rot.is_empty() {
+        return 0;
+    }
+    let faces = Faces::trace(rot);
+    let joined: usize = rot.iter().flatten().filter(|d| d.is_some()).count() / 2;
+    let components = components(rot);
+    // A vertex without doors has no corner, so no face of its own.
+    let bare = rot.iter().filter(|d| d.is_empty()).count();
+    let chi = rot.len() as isize - joined as isize + (faces.count() + bare) as isize;
+    let g2 = 2 * components as isize - chi;
+    (g2.max(0) / 2) as usize
+}
+
+fn components(rot: &Rotation) -> usize {
+    let mut seen = vec![false; rot.len()];
+    let mut count = 0;
+    for s in 0..rot.len() {
+        if seen[s] {
+            continue;
+        }
+        count += 1;
+        seen[s] = true;
+        let mut stack = vec![s];
+        while let Some(v) = stack.pop() {
+            for &(w, _) in rot[v].iter().flatten() {
+                if !seen[w] {
+                    seen[w] = true;
+                    stack.push(w);
+                }
+            }
+        }
+    }
+    count
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cycle(n: usize) -> Rotation {
+        (0..n)
+            .map(|v| vec![Some(((v + n - 1) % n, 1)), Some(((v + 1) % n, 0))])
+            .collect()
+    }
+
+    #[test]
+    fn a_cycle_has_two_faces_and_genus_zero() {
+        let rot = cycle(5);
+        let f = Faces::trace(&rot);
+        assert_eq!(f.count(), 2);
+        assert_eq!(f.len, vec![5, 5]);
+        assert!(!f.open[0]);
+        assert_eq!(genus(&rot), 0);
+    }
+
+    #[test]
+    fn stubs_sit_in_one_face_and_keep_the_genus() {
+        let rot: Rotation = vec![vec![Some((1, 0)), None, None], vec![Some((0, 0)), None]];
+        let f = Faces::trace(&rot);
+        assert_eq!(f.count(), 1);
+        assert!(f.open[0]);
+        assert_eq!(genus(&rot), 0);
+        assert_eq!(genus(&vec![vec![]]), 0);
+        assert_eq!(genus(&vec![vec![None, None]]), 0);
+    }
+
+    #[test]
+    fn k33_and_a_crossed_rotation_are_not_planar() {
+        // K4 with one vertex's rotation reversed is embedded on the torus.
+        let k4 = |flip: bool| -> Rotation {
+            let mut rot: Rotation = vec![Vec::new(); 4];
+            let order = [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]];
+            for v in 0..4 {
+                let mut o = order[v].to_vec();
+                if flip && v == 0 {
+                    o.reverse();
+                }
+                rot[v] = o.iter().map(|&w| Some((w, 0))).collect();
+            }
+            // Fix up the far doors now that every order is known.
+            let pos = |rot: &Rotation, v: usize, w: usize| {
+                rot[v].iter().position(|d| d.unwrap().0 == w).unwrap()
+            };
+            let copy = rot.clone();
+            for v in 0..4 {
+                for d in rot[v].iter_mut() {
+                    let w = d.unwrap().0;
+                    *d = Some((w, pos(&copy, w, v)));
+                }
+            }
+            rot
+        };
+        assert_eq!(genus(&k4(false)), 0);
+        assert_eq!(genus(&k4(true)), 1);
+    }
+}

@@ -1,0 +1,313 @@
+//! Where to draw the robot's own map S, from nothing but its rotation system:
+//! no edge crossings when the map is planar, each vertex's doors clockwise
+//! in the robot's order, vertices apart, and little movement from one
+//! augmentation to the next.
+//!
+//! Each update computes the ideal drawing (`angles`: corner angles, door
+//! directions, unit edges), which is an exact grid for a lattice. If that
+//! drawing is clean it is used. Otherwise the previous drawing is extended by
+//! the new vertices and edges and pulled towards the ideal one by moves that
+//! never change its topology (`plane::safe_move`).
+
+use super::angles::{corner_angles, door_directions, fit_positions};
+use super::faces::Faces;
+use super::plane::{self, P};
+use std::f64::consts::TAU;
+
+/// One vertex's doors in the robot's clockwise order: Some((w, j)) = this
+/// door leads to door j of map vertex w; None = an open half-edge (in U, or
+/// the edge being explored) drawn as a stub.
+pub type Rotation = Vec<Vec<Option<(usize, usize)>>>;
+
+/// A stub's length, in edge lengths.
+const STUB: f64 = 0.3;
+/// Sweeps of the pull towards the ideal drawing per update.
+const SWEEPS: usize = 12;
+
+/// Incremental layout state: the last map and its drawing.
+#[derive(Clone, Debug, Default)]
+pub struct MapLayout {
+    rot: Rotation,
+    pos: Vec<P>,
+    /// The direction of every door in the drawing (radians, x east, y north).
+    dir: Vec<Vec<f64>>,
+}
+
+/// The map as plain edge lists: each edge between two vertices once, and
+/// around each vertex its distinct neighbours in clockwise order.
+struct Shape {
+    edges: Vec<(usize, usize)>,
+    order: Vec<Vec<usize>>,
+}
+
+impl Shape {
+    fn of(rot: &Rotation) -> Shape {
+        let mut edges = Vec::new();
+        let mut order = vec![Vec::new(); rot.len()];
+        for v in 0..rot.len() {
+            for (i, d) in rot[v].iter().enumerate() {
+                if let Some((w, j)) = *d
+                    && w != v
+                {
+                    if !order[v].contains(&w) {
+                        order[v].push(w);
+                    }
+                    if (v, i) < (w, j) && !edges.contains(&(v.min(w), v.max(w))) {
+                        edges.push((v.min(w), v.max(w)));
+                    }
+                }
+            }
+        }
+        Shape { edges, order }
+    }
+}
+
+impl MapLayout {
+    pub fn new() -> MapLayout {
+        MapLayout::default()
+    }
+
+    /// Positions for the map `rot`, which extends the map of the previous call
+    /// (vertices are only added, open doors only become joined). Deterministic:
+    /// the result depends only on the sequence of maps given. A map that does
+    /// not extend the last one starts the layout afresh.
+    pub fn update(&mut self, rot: &Rotation) -> &[(f64, f64)] {
+        if !extends(&self.rot, rot) {
+            *self = MapLayout::new();
+        }
+        let faces = Faces::trace(rot);
+        let theta = corner_angles(rot, &faces);
+        let turtle = door_directions(rot, &faces, &theta);
+        let ideal = fit_positions(rot, &turtle);
+        let shape = Shape::of(rot);
+        let planar = super::faces::genus(rot) == 0;
+        self.pos = if !planar || plane::acceptable(&shape.edges, &shape.order, &ideal) {
+            ideal
+        } else {
+            match self.extend(rot, &shape, &faces, &theta, &turtle) {
+                Some(mut pos) => {
+                    relax(&mut pos, &ideal, &shape);
+                    pos
+                }
+                None => ideal,
+            }
+        };
+        self.dir = (0..rot.len())
+            .map(|v| drawn_directions(rot, &self.pos, v, rot.len(), &faces, &theta, &turtle))
+            .collect();
+        self.rot = rot.clone();
+        &self.pos
+    }
+
+    /// Where to draw the stub of open door `door` of vertex `v` (a short
+    /// segment end point, in the door's direction). For a joined door it is
+    /// the same point in that door's direction, which is where a self-loop or
+    /// a parallel edge leaves.
+    pub fn stub(&self, v: usize, door: usize) -> (f64, f64) {
+        let a = self.dir[v][door];
+        (
+            self.pos[v].0 + STUB * a.cos(),
+            self.pos[v].1 + STUB * a.sin(),
+        )
+    }
+
+    /// The last positions given.
+    pub fn positions(&self) -> &[(f64, f64)] {
+        &self.pos
+    }
+
+    /// The previous drawing with the new vertices put out along their doors
+    /// (as far as they go without touching anything) and the new edges drawn;
+    /// `None` when a new edge cannot be drawn straight without a crossing.
+    fn extend(
+        &self,
+        rot: &Rotation,
+        shape: &Shape,
+        faces: &Faces,
+        theta: &[f64],
+        turtle: &[Vec<f64>],
+    ) -> Option<Vec<P>> {
+        let old = self.pos.len();
+        if old == 0 {
+            return None;
+        }
+        let mut pos = self.pos.clone();
+        for u in old..rot.len() {
+            let (v, a) = rot[u].first().copied().flatten()?;
+            if v >= u {
+                return None;
+            }
+            let dir = drawn_directions(rot, &pos, v, u, faces, theta, turtle)[a];
+            let placed: Vec<(usize, usize)> = shape
+                .edges
+                .iter()
+                .copied()
+                .filter(|&(a, b)| a < u && b < u)
+                .collect();
+            let mut len = 1.0;
+            let spot = loop {
+                let p = (pos[v].0 + len * dir.cos(), pos[v].1 + len * dir.sin());
+                if clear_leaf(v, p, &pos, &placed) {
+                    break p;
+                }
+                len /= 2.0;
+                if len < 1e-3 {
+                    return None;
+                }
+            };
+            pos.push(spot);
+        }
+        let drawn = plane::count_crossings(&shape.edges, &pos) == 0
+            && (0..rot.len()).all(|v| plane::clockwise(&pos, v, &shape.order[v]));
+        drawn.then_some(pos)
+    }
+}
+
+/// Whether a new leaf at p on an edge from v touches nothing drawn.
+fn clear_leaf(v: usize, p: P, pos: &[P], edges: &[(usize, usize)]) -> bool {
+    let q = pos[v];
+    pos.iter().enumerate().all(|(x, &r)| {
+        plane::dist(p, r) >= plane::APART / 2.0
+            && (x == v || plane::seg_dist(r, q, p) >= plane::CLEAR)
+    }) && edges.iter().all(|&(a, b)| {
+        a == v
+            || b == v
+            || (!plane::cross(q, p, pos[a], pos[b])
+                && plane::seg_dist(p, pos[a], pos[b]) >= plane::CLEAR)
+    })
+}
+
+/// Pulls each vertex towards its ideal place, as far as a safe move goes.
+fn relax(pos: &mut [P], ideal: &[P], shape: &Shape) {
+    let n = pos.len();
+    let mut adj = vec![Vec::new(); n];
+    for &(a, b) in &shape.edges {
+        adj[a].push(b);
+        adj[b].push(a);
+    }
+    for _ in 0..SWEEPS {
+        let mut moved = false;
+        for v in 0..n {
+            let gap = plane::dist(pos[v], ideal[v]);
+            if gap < 1e-9 {
+                continue;
+            }
+            let mut f = 1.0;
+            for _ in 0..4 {
+                let to = (
+                    pos[v].0 + f * (ideal[v].0 - pos[v].0),
+                    pos[v].1 + f * (ideal[v].1 - pos[v].1),
+                );
+                if plane::safe_move(v, to, pos, &adj, &shape.edges) {
+                    pos[v] = to;
+                    moved = true;
+                    break;
+                }
+                f /= 2.0;
+            }
+        }
+        if !moved {
+            break;
+        }
+    }
+}
+
+/// Door directions of v in a drawing where vertices below `placed` have
+/// positions: a door to a placed neighbour points at it (its first such
+/// door, a parallel one or a self-loop is free); free doors share the wedge
+/// between their fixed neighbours in proportion to the corner angles.
+fn drawn_directions(
+    rot: &Rotation,
+    pos: &[P],
+    v: usize,
+    placed: usize,
+    faces: &Faces,
+    theta: &[f64],
+    turtle: &[Vec<f64>],
+) -> Vec<f64> {
+    let d = rot[v].len();
+    let mut fixed: Vec<Option<f64>> = vec![None; d];
+    let mut seen = Vec::new();
+    for (i, door) in rot[v].iter().enumerate() {
+        if let Some((w, _)) = *door
+            && w != v
+            && w < placed
+            && !seen.contains(&w)
+        {
+            seen.push(w);
+            fixed[i] = Some((pos[w].1 - pos[v].1).atan2(pos[w].0 - pos[v].0));
+        }
+    }
+    let Some(start) = (0..d).find(|&i| fixed[i].is_some()) else {
+        return turtle[v].clone();
+    };
+    let mut out = vec![0.0; d];
+    let mut i = start;
+    loop {
+        let a = fixed[i].unwrap();
+        out[i] = a;
+        let mut j = (i + 1) % d;
+        while fixed[j].is_none() {
+            j = (j + 1) % d;
+        }
+        let b = fixed[j].unwrap();
+        let wedge = if j == i {
+            TAU
+        } else {
+            let w = (a - b).rem_euclid(TAU);
+            if w < 1e-9 { TAU } else { w }
+        };
+        let span = |from: usize, to: usize| -> f64 {
+            let mut s = 0.0;
+            let mut k = from;
+            while k != to {
+                s += theta[faces.corner(v, k)];
+                k = (k + 1) % d;
+            }
+            s
+        };
+        let total = if j == i { TAU } else { span(i, j) };
+        let mut k = (i + 1) % d;
+        while k != j {
+            out[k] = a - wedge * span(i, k) / total;
+            k = (k + 1) % d;
+        }
+        if j <= i {
+            break;
+        }
+        i = j;
+    }
+    out
+}
+
+/// Whether `new` only adds to `old`: the same doors, joined doors unchanged.
+fn extends(old: &Rotation, new: &Rotation) -> bool {
+    old.len() <= new.len()
+        && old
+            .iter()
+            .zip(new)
+            .all(|(a, b)| a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.is_none() || x == y))
+}
+
+/// Edge crossings of a straight-line drawing (for tests, benches and notes):
+/// pairs of edges (not sharing an endpoint) whose segments properly cross.
+pub fn crossings(rot: &Rotation, pos: &[(f64, f64)]) -> usize {
+    let mut edges = Vec::new();
+    for v in 0..rot.len() {
+        for (i, d) in rot[v].iter().enumerate() {
+            if let Some((w, j)) = *d
+                && w != v
+                && (v, i) < (w, j)
+            {
+                edges.push((v, w));
+            }
+        }
+    }
+    plane::count_crossings(&edges, pos)
+}
+
+/// Genus of the rotation system (faces traced with open doors treated as
+/// pendant stubs), 0 = planar.
+pub fn genus(rot: &Rotation) -> usize {
+    super::faces::genus(rot)
+}
