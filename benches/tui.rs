@@ -78,6 +78,40 @@ fn main() {
     let empty = median(times);
     println!("empty frame 120x40: median {:.3} ms (baseline)", ms(empty));
 
+    // The world pane's modes at 200 × 60 on a 50 × 50 lattice: the braille
+    // overview (too big for the grid whole), the character grid one zoom in,
+    // and the robot's map, each against the empty frame at that size.
+    {
+        let mut big = Terminal::new(TestBackend::new(200, 60)).unwrap();
+        let mut times = Vec::new();
+        for _ in 0..samples {
+            let t = Instant::now();
+            big.draw(|_| {}).unwrap();
+            times.push(t.elapsed());
+        }
+        let empty = median(times);
+        let mut app = lattice(50, algo);
+        app.resize(ratatui::layout::Rect::new(0, 0, 200, 60));
+        app.go_to_step(app.total() / 2);
+        let overview = frames(&mut big, &app, samples);
+        app.update(Action::ZoomIn);
+        let grid = frames(&mut big, &app, samples);
+        app.update(Action::ZoomOut);
+        app.update(Action::ToggleView);
+        let map = frames(&mut big, &app, samples);
+        println!(
+            "50x50 lattice at 200x60: empty {:.3} ms; overview (canvas) {:.3} ms ({:.0}x); \
+             grid (zoom 1) {:.3} ms ({:.0}x); robot's map {:.3} ms ({:.0}x)",
+            ms(empty),
+            ms(overview),
+            ms(overview) / ms(empty),
+            ms(grid),
+            ms(grid) / ms(empty),
+            ms(map),
+            ms(map) / ms(empty)
+        );
+    }
+
     for k in [30, 50] {
         let mut app = lattice(k, algo);
         let total = app.total();

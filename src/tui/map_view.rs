@@ -5,14 +5,14 @@
 //! on how the user stepped through it, so a step always looks the same.
 
 use crate::event::Event;
+use crate::layout::map::{MapLayout, Rotation};
 use crate::replay::Timeline;
-use placeholder::{MapLayout, Rotation};
 
 type P = (f64, f64);
 
 /// Above this many vertices the chain's per-augmentation positions would
 /// take too much memory; the map is then laid out on its own at each call.
-const CHAIN_MAX_VERTICES: usize = 2_000;
+const CHAIN_MAX_VERTICES: usize = 1_000;
 
 /// One augmentation's picture: positions and the stub end of every door.
 #[derive(Clone, Debug, Default)]
@@ -104,42 +104,46 @@ impl MapView {
             return;
         }
         let pos = self.layout.update(&self.rot).to_vec();
-        let stubs = self
+        let stubs: Vec<Vec<P>> = self
             .rot
             .iter()
             .enumerate()
             .map(|(v, doors)| (0..doors.len()).map(|d| self.layout.stub(v, d)).collect())
             .collect();
-        self.frames.push(Placed { pos, stubs });
+        let turn = square_up(&self.rot, &pos);
+        self.frames.push(Placed {
+            pos: pos.iter().map(|&p| turn(p)).collect(),
+            stubs: stubs
+                .iter()
+                .map(|s| s.iter().map(|&p| turn(p)).collect())
+                .collect(),
+        });
     }
 }
 
-/// Breadth-first rows until the map layout lands.
-mod placeholder {
-    pub type Rotation = Vec<Vec<Option<(usize, usize)>>>;
-
-    #[derive(Default)]
-    pub struct MapLayout {
-        pos: Vec<(f64, f64)>,
-    }
-
-    impl MapLayout {
-        pub fn new() -> MapLayout {
-            MapLayout::default()
-        }
-
-        pub fn update(&mut self, rot: &Rotation) -> &[(f64, f64)] {
-            self.pos = crate::layout::layers(
-                rot.len(),
-                |v| rot[v].iter().flatten().map(|&(w, _)| w).collect(),
-                0,
-            );
-            &self.pos
-        }
-
-        pub fn stub(&self, v: usize, door: usize) -> (f64, f64) {
-            let _ = door;
-            self.pos[v]
+/// A turn of the picture that lays its edges along the axes as far as they
+/// go (their mean direction modulo a right angle), so that a lattice the
+/// layout drew as a diamond stands square and goes on the character grid.
+/// Coordinates are rounded to a millionth so that float noise does not keep
+/// a grid off the grid.
+fn square_up(rot: &Rotation, pos: &[P]) -> impl Fn(P) -> P {
+    let (mut s, mut c) = (0.0, 0.0);
+    for (v, doors) in rot.iter().enumerate() {
+        for &(w, _) in doors.iter().flatten() {
+            let (dx, dy) = (pos[w].0 - pos[v].0, pos[w].1 - pos[v].1);
+            if dx * dx + dy * dy > 1e-12 {
+                let a = 4.0 * dy.atan2(dx);
+                s += a.sin();
+                c += a.cos();
+            }
         }
     }
+    let phi = if s * s + c * c > 1e-12 {
+        -s.atan2(c) / 4.0
+    } else {
+        0.0
+    };
+    let (sin, cos) = phi.sin_cos();
+    let round = |x: f64| (x * 1e6).round() / 1e6 + 0.0;
+    move |(x, y): P| (round(x * cos - y * sin), round(x * sin + y * cos))
 }

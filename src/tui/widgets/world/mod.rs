@@ -156,14 +156,18 @@ fn labels(app: &App, scene: &Scene, frame: &Frame, crowded: bool, buf: &mut Buff
     let mut order: Vec<usize> = (0..scene.vertices.len())
         .filter(|&v| scene.vertices[v].label.is_some() || scene.vertices[v].role.is_some())
         .collect();
-    let number = |v: usize| {
-        scene.vertices[v]
-            .label
-            .as_ref()
-            .and_then(|l| l[1..].parse::<usize>().ok())
-            .unwrap_or(usize::MAX)
-    };
-    order.sort_by_key(|&v| (scene.vertices[v].role.is_none(), number(v)));
+    if crowded {
+        order.retain(|&v| scene.vertices[v].role.is_some());
+    }
+    // Shorter numbers first, then in order: v0, v1, … v10, ….
+    order.sort_by_key(|&v| {
+        let x = &scene.vertices[v];
+        (
+            x.role.is_none(),
+            x.label.as_ref().map_or(0, String::len),
+            x.label.clone(),
+        )
+    });
     let area = frame.area;
     for v in order {
         let x = &scene.vertices[v];
