@@ -339,3 +339,20 @@ fn inspect_by_keys() {
         app.status()
     );
 }
+
+/// Both views of the built-in world at every supported size, at the README's
+/// step: what a new user sees first.
+#[test]
+fn snapshots_of_both_views_at_every_size() {
+    for view in [View::Truth, View::Robot] {
+        for (w, h) in [(80, 24), (100, 30), (120, 40), (160, 50), (200, 60)] {
+            let mut app = recorded(shipped("default"), "movable-epsilon", None);
+            app.go_to_step(12);
+            if view == View::Robot {
+                app.update(Action::ToggleView);
+            }
+            let name = format!("world_{view:?}_{w}x{h}").to_lowercase();
+            insta::assert_snapshot!(name, render_text(&app, w, h));
+        }
+    }
+}
