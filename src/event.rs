@@ -78,7 +78,8 @@ impl Half {
 
 impl std::fmt::Display for Half {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "(v{}, door {})", self.v, self.door)
+        // A map door, written apart from the robot's relative "door d".
+        write!(f, "(v{}, {})", self.v, self.door)
     }
 }
 

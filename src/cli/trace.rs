@@ -1,7 +1,10 @@
 //! `clew trace info FILE`, `clew trace at FILE STEP` and `clew verify FILE`.
+//! A step is a crossing here as everywhere: `trace at FILE K` is the stepper's
+//! step K.
 
 use super::{CliResult, Failure};
 use clap::Subcommand;
+use clew::replay::{count, narrate_for};
 use clew::trace::{self, Info};
 use std::path::{Path, PathBuf};
 
@@ -9,13 +12,18 @@ use std::path::{Path, PathBuf};
 pub enum TraceCmd {
     /// What a trace holds: scenario, algorithm, crossings, correctness, size.
     Info { file: PathBuf },
-    /// The replayed state after STEP events (or crossings, with --crossing).
+    /// The replayed state at step STEP, as the stepper shows it: after STEP
+    /// crossings and all they led to (a rejection, an augmentation), just
+    /// before the next crossing. With --event, after STEP events instead.
     At {
+        /// The trace file (`.ron` or `.ron.gz`).
         file: PathBuf,
+        /// The step: crossings made (the stepper's "step k"), or with
+        /// --event the number of events applied.
         step: usize,
-        /// Count STEP in crossings instead of events.
+        /// Count STEP in events (the event index) instead of crossings.
         #[arg(long)]
-        crossing: bool,
+        event: bool,
     },
 }
 
@@ -31,45 +39,60 @@ pub fn run(cmd: TraceCmd) -> CliResult {
             );
             Ok(())
         }
-        TraceCmd::At {
-            file,
-            step,
-            crossing,
-        } => at(&file, step, crossing),
+        TraceCmd::At { file, step, event } => at(&file, step, event),
     }
 }
 
-fn at(file: &Path, step: usize, crossing: bool) -> CliResult {
+fn at(file: &Path, step: usize, event: bool) -> CliResult {
     let f = trace::read(file).map_err(Failure::input)?;
     let timeline = f.timeline().map_err(Failure::input)?;
     let (len, total) = (timeline.len(), timeline.crossing_count());
-    let applied = if crossing {
-        if step > total {
+    let algorithm = f.trace.algorithm.as_str();
+    let applied = if event {
+        if step > len {
             return Err(Failure::input(format!(
-                "{}: crossing {step} is past the end: the run has {total} crossings",
-                file.display()
+                "{}: event {step} is past the end: the run has {}",
+                file.display(),
+                count(len as u64, "event", "events")
             )));
         }
-        timeline.events_through_crossing(step)
-    } else if step > len {
+        step
+    } else if step > total {
         return Err(Failure::input(format!(
-            "{}: step {step} is past the end: the run has {len} events",
-            file.display()
+            "{}: step {step} is past the end: the run has {} (--event counts events)",
+            file.display(),
+            count(total as u64, "crossing", "crossings")
         )));
     } else {
-        step
+        timeline.step_position(step)
     };
+    let k = timeline.crossings_within(applied);
     let state = timeline.at(applied);
-    let last = match state.last_event() {
-        Some(e) => format!("last event `{}`", trace::codec::token(e)),
-        None => "the start".into(),
-    };
     println!(
-        "{} after {applied} of {len} events ({} of {total} crossings), {last}",
-        file.display(),
-        timeline.crossings_within(applied)
+        "{} at step {k} of {total} (after {applied} of {len} events)",
+        file.display()
     );
-    println!("  {}", clew::replay::describe(&state).replace('\n', "\n  "));
+    // The step's events, as the stepper's log lists them: from crossing k on
+    // (from the start for step 0).
+    let from = if k == 0 {
+        0
+    } else {
+        timeline.events_through_crossing(k) - 1
+    };
+    if from < applied {
+        println!("  step {k}:");
+        let mut before = timeline.at(from);
+        for e in &timeline.events()[from..applied] {
+            println!("    {}", narrate_for(e, &before, algorithm));
+            before
+                .apply(e)
+                .map_err(|c| Failure::input(format!("{}: {c}", file.display())))?;
+        }
+    }
+    println!(
+        "  {}",
+        clew::replay::describe(&state, algorithm).replace('\n', "\n  ")
+    );
     Ok(())
 }
 

@@ -1,8 +1,16 @@
 //! The observer state as plain text, for `clew trace at` and bug reports.
 
-use super::{Observer, Verdict};
+use super::Observer;
 use crate::event::{Costs, Intent};
 use std::fmt::Write;
+
+/// `n` and the noun, singular for one: "1 vertex", "3 vertices".
+pub fn count(n: impl Into<u64>, one: &str, many: &str) -> String {
+    match n.into() {
+        1 => format!("1 {one}"),
+        n => format!("{n} {many}"),
+    }
+}
 
 /// At most this many segments and knots are listed.
 const LIST: usize = 12;
@@ -19,9 +27,9 @@ fn port(p: Option<usize>) -> String {
     p.map_or("no door".into(), |p| format!("port {p}"))
 }
 
-/// One line per part of the state, ground truth in world vertex and port
-/// numbers, the robot's knowledge in map numbers.
-pub fn describe(obs: &Observer) -> String {
+/// One line per part of the state of a run of `algorithm`, ground truth in
+/// world vertex and port numbers, the robot's knowledge in map numbers.
+pub fn describe(obs: &Observer, algorithm: &str) -> String {
     let mut s = String::new();
     let body = obs.body();
     let _ = writeln!(
@@ -44,7 +52,11 @@ pub fn describe(obs: &Observer) -> String {
                 let _ = write!(s, "; free end at vertex {fv} by {} ({held})", port(fp));
             }
             let laid = string.laid();
-            let _ = write!(s, "; {} segments laid", laid.len());
+            let _ = write!(
+                s,
+                "; {} laid",
+                count(laid.len() as u64, "segment", "segments")
+            );
             if !laid.is_empty() {
                 let path: Vec<String> = std::iter::once(laid[0].from.0)
                     .chain(laid.iter().map(|g| g.to.0))
@@ -76,10 +88,10 @@ pub fn describe(obs: &Observer) -> String {
     let map = obs.map();
     let _ = writeln!(
         s,
-        "S           {} vertices, {} edges; U holds {} half-edges",
-        map.n(),
-        map.m(),
-        map.u_len()
+        "S           {}, {}; U holds {}",
+        count(map.n() as u64, "vertex", "vertices"),
+        count(map.m() as u64, "edge", "edges"),
+        count(map.u_len() as u64, "half-edge", "half-edges")
     );
     let act = obs.activity();
     if let Some(e) = act.e {
@@ -90,26 +102,15 @@ pub fn describe(obs: &Observer) -> String {
         let _ = writeln!(s);
     }
     if let Some(h) = &act.hypothesis {
-        let path: Vec<String> = h.path.iter().map(u32::to_string).collect();
-        let _ = write!(
+        // The stepper's Hypothesis panel in the same words.
+        let w = super::reading::words(algorithm, h);
+        let _ = writeln!(s, "hypothesis  {}", w.claim.concat());
+        let _ = writeln!(
             s,
-            "hypothesis  {} of {}: v_u is {}, test path [{}], {} walked",
-            h.k,
-            h.of,
-            h.h,
-            path.join(","),
-            match h.progress {
-                1 => "1 step".to_string(),
-                k => format!("{k} steps"),
-            }
+            "            {}, {} of {} walked",
+            w.path, w.walked, w.crossings
         );
-        let _ = match h.outcome {
-            None => writeln!(s),
-            Some(Verdict::Confirmed) => writeln!(s, ", confirmed"),
-            Some(Verdict::Rejected { case, after }) => {
-                writeln!(s, ", rejected after {after} (case {})", case.number())
-            }
-        };
+        let _ = writeln!(s, "            outcome {}", w.outcome);
     }
     if let Some(v) = act.visiting {
         let _ = writeln!(s, "visiting    v{v}");
@@ -117,9 +118,9 @@ pub fn describe(obs: &Observer) -> String {
     let _ = writeln!(s, "crossings   {}", costs(&body.costs()));
     let _ = write!(
         s,
-        "so far      {} hypotheses tested, {} augmentations{}",
-        act.hypotheses_tested,
-        act.augmentations,
+        "so far      {} tested, {}{}",
+        count(act.hypotheses_tested, "hypothesis", "hypotheses"),
+        count(act.augmentations, "augmentation", "augmentations"),
         if act.done { ", done" } else { "" }
     );
     s

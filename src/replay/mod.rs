@@ -8,7 +8,7 @@ pub mod pseudocode;
 pub mod reading;
 mod timeline;
 
-pub use describe::describe;
+pub use describe::{count, describe};
 pub use narrate::{narrate, narrate_for};
 pub use observer::{Activity, Contradiction, Hypothesis, Observer, Verdict};
 pub use timeline::Timeline;

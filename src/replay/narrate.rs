@@ -6,8 +6,9 @@
 use super::Observer;
 use crate::event::{Case, Event, Intent};
 
+/// A step is a crossing everywhere, so a rejection counts its crossings.
 fn steps(n: u32) -> &'static str {
-    if n == 1 { "step" } else { "steps" }
+    if n == 1 { "crossing" } else { "crossings" }
 }
 
 /// One event of a run of `algorithm` in words, reading its hypotheses as
@@ -108,11 +109,11 @@ fn narrate_in(event: &Event, before: &Observer, oracle: &str) -> String {
         // The path's last door is not walked: it is the door of v0 the
         // robot should come in by.
         Event::Test { k, of, h, path } => match path.split_last() {
-            Some((arrive, [])) => format!("h{k} of {of} = {h}: no walk → in by door {arrive}"),
+            Some((arrive, [])) => format!("h{k} of {of} = {h}: no walk → in by (v0, {arrive})"),
             Some((arrive, walk)) => {
                 let doors: Vec<String> = walk.iter().map(u32::to_string).collect();
                 format!(
-                    "h{k} of {of} = {h}: walk [{}] → in by door {arrive}",
+                    "h{k} of {of} = {h}: walk [{}] → in by (v0, {arrive})",
                     doors.join(" ")
                 )
             }
@@ -139,9 +140,9 @@ fn narrate_in(event: &Event, before: &Observer, oracle: &str) -> String {
         },
         Event::Visit { v } => format!("head for v{v} to look for the {oracle}"),
         Event::NonLoop { degree } => format!(
-            "non-loop: v_u is new, v{} ({degree} door{})",
+            "non-loop: v_u is new, v{} ({})",
             before.map().n(),
-            if *degree == 1 { "" } else { "s" }
+            super::count(*degree, "door", "doors")
         ),
         Event::Loop { e, other } => format!("loop: e = {e} ~ {other}"),
         Event::Recognise { v } => format!("knot read: v_u is v{v}"),
@@ -149,9 +150,9 @@ fn narrate_in(event: &Event, before: &Observer, oracle: &str) -> String {
             format!("e = {e} goes back to U: its far end cannot be told yet; other edges first")
         }
         Event::Done => format!(
-            "done: U is empty, S has {} vertices, {} edges",
-            before.map().n(),
-            before.map().m()
+            "done: U is empty, S has {}, {}",
+            super::count(before.map().n() as u64, "vertex", "vertices"),
+            super::count(before.map().m() as u64, "edge", "edges")
         ),
     }
 }

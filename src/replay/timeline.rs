@@ -105,6 +105,17 @@ impl Timeline {
         }
     }
 
+    /// The position of step k, as the stepper and `clew trace at` show it:
+    /// just before crossing k + 1, so with everything crossing k led to (a
+    /// rejection, an augmentation), or the end for the last step.
+    pub fn step_position(&self, k: usize) -> usize {
+        if k < self.crossings.len() {
+            self.crossings[k]
+        } else {
+            self.events.len()
+        }
+    }
+
     /// Crossings made within the first `applied` events.
     pub fn crossings_within(&self, applied: usize) -> usize {
         self.crossings.partition_point(|&i| i < applied)

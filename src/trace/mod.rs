@@ -116,10 +116,10 @@ impl std::fmt::Display for Summary {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "{} crossings ({}), {} hypotheses, ",
-            self.total,
+            "{} ({}), {}, ",
+            crate::replay::count(self.total, "crossing", "crossings"),
             costs_text(&self.crossings),
-            self.hypotheses
+            crate::replay::count(self.hypotheses, "hypothesis", "hypotheses")
         )?;
         match (&self.halt, self.correct) {
             (_, true) => write!(f, "correct"),

@@ -20,21 +20,22 @@ impl Widget for &App {
         let mut outer = Block::bordered()
             .title(widgets::header::title(self))
             .title_top(widgets::header::counter(self).right_aligned());
-        if let Some(status) = self.status() {
-            outer = outer.title_bottom(Line::from(Span::styled(
-                format!(" {status} "),
-                super::style::bold(),
-            )));
+        // polish: a status too long for the border wraps onto rows of its own.
+        let status_rows = widgets::status::rows(self.status(), area.width);
+        if let Some(title) = widgets::status::title(self.status(), area.width) {
+            outer = outer.title_bottom(title);
         }
         let inner = outer.inner(area);
         outer.render(area, buf);
 
-        let [main, bar, keys] = Layout::vertical([
+        let [main, bar, keys, status] = Layout::vertical([
             Constraint::Fill(1),
             Constraint::Length(2),
             Constraint::Length(1),
+            Constraint::Length(status_rows),
         ])
         .areas(inner);
+        widgets::status::render(self.status().filter(|_| status_rows > 0), status, buf);
         // The pseudocode's lines want a little more room than the log's.
         let right_width = if self.pseudocode_shown() {
             (main.width / 2).clamp(38, 64)
@@ -43,7 +44,8 @@ impl Widget for &App {
         };
         let [left, right] =
             Layout::horizontal([Constraint::Fill(1), Constraint::Length(right_width)]).areas(main);
-        let bottom = 9.min(left.height / 3);
+        // polish: the Costs panel needs its rows to show every number.
+        let bottom = widgets::costs::HEIGHT.min(left.height / 2);
         let [world, lower] =
             Layout::vertical([Constraint::Fill(1), Constraint::Length(bottom)]).areas(left);
         let [sets, costs] =

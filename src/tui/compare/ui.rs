@@ -2,6 +2,7 @@
 //! hypothesis and costs panels; under them both totals and their ratio.
 
 use super::Compare;
+use crate::replay::count;
 use crate::tui::app::{App, Mode};
 use crate::tui::{style, ui, widgets};
 use ratatui::buffer::Buffer;
@@ -122,12 +123,20 @@ fn totals(c: &Compare, area: Rect, buf: &mut Buffer) {
     let lines = vec![
         Line::from(vec![
             Span::styled(format!(" {:<11} ", "now"), style::bold()),
-            Span::raw(format!("A {na} crossings · B {nb} crossings · ")),
+            Span::raw(format!(
+                "A {} · B {} · ",
+                count(na, "crossing", "crossings"),
+                count(nb, "crossing", "crossings")
+            )),
             Span::styled(format!("A/B = {}", ratio(na, nb)), style::bold()),
         ]),
         Line::from(vec![
             Span::styled(format!(" {so_far:<11} "), style::bold()),
-            Span::raw(format!("A {ta} crossings · B {tb} crossings · ")),
+            Span::raw(format!(
+                "A {} · B {} · ",
+                count(ta, "crossing", "crossings"),
+                count(tb, "crossing", "crossings")
+            )),
             Span::styled(format!("A/B = {}", ratio(ta, tb)), style::bold()),
         ]),
     ];

@@ -1,7 +1,5 @@
 //! The test under way: e, the hypothesis, its path and how far it got.
 
-use crate::event::Case;
-use crate::replay::Verdict;
 use crate::tui::app::App;
 use crate::tui::style;
 use ratatui::buffer::Buffer;
@@ -21,9 +19,9 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             Span::raw("e  = "),
             Span::styled(e.to_string(), e_style),
             Span::raw(if act.v_u.is_some() {
-                "  → v_u (crossed)"
+                " → v_u crossed"
             } else {
-                "  → v_u (not yet crossed)"
+                " → v_u not yet crossed"
             }),
         ]),
         None if act.done => Line::from("e  —  U is empty: the map is complete"),
@@ -32,23 +30,16 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let t_style = style::bold().fg(style::TEST);
     match &act.hypothesis {
         Some(h) => {
+            let algorithm = app.run.choice.name();
+            let words = crate::replay::reading::words(algorithm, h);
+            let [head, label, question] = words.claim;
             lines.push(Line::from(vec![
-                Span::raw(format!("h' {} of {} = ", h.k, h.of)),
-                Span::styled(crate::tui::reading::hypothesis_label(app, h.h), t_style),
-                Span::raw(format!(": v_u is v{}?", h.h.v)),
+                Span::raw(head),
+                Span::styled(label, t_style),
+                Span::raw(question),
             ]));
-            let reading = crate::tui::reading::test_path(app);
-            let crossings = reading.as_ref().map_or(&h.path[..], |t| &t.crossings[..]);
-            let doors: Vec<String> = crossings.iter().map(u32::to_string).collect();
-            let mut doors = if crossings.is_empty() {
-                "path: no crossing".to_string()
-            } else {
-                format!("path {}", doors.join(" "))
-            };
-            if let Some(a) = reading.as_ref().and_then(|t| t.arrival) {
-                doors.push_str(&format!(" → in by {a}"));
-            }
-            let shown = crossings.len().min(16);
+            let mut doors = words.path;
+            let shown = words.crossings.min(16);
             let room = width.saturating_sub(shown + 12);
             if doors.chars().count() > room {
                 doors = doors
@@ -57,74 +48,89 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
                     .collect::<String>()
                     + "…";
             }
-            let walked = (h.progress as usize).min(crossings.len());
             let boxes: String = (0..shown)
-                .map(|i| if i < walked { '■' } else { '□' })
+                .map(|i| if i < words.walked { '■' } else { '□' })
                 .collect();
             lines.push(Line::from(vec![
                 Span::raw(doors),
                 Span::raw("  "),
                 Span::styled(boxes, Style::new().fg(style::TEST)),
-                Span::raw(format!(" {walked} of {}", crossings.len())),
+                Span::raw(format!(" {} of {}", words.walked, words.crossings)),
             ]));
-            let movable = app.run.choice.name() == "movable-epsilon";
-            lines.push(Line::from(match h.outcome {
-                None => Span::raw("outcome  pending"),
-                Some(Verdict::Confirmed) => Span::styled(
-                    "outcome  confirmed (case 3): loop augmentation",
-                    style::bold(),
-                ),
-                Some(Verdict::Rejected { case, .. }) => Span::styled(
-                    format!(
-                        "outcome  rejected (case {}): {}",
-                        case.number(),
-                        match case {
-                            Case::StringEarly => "string met early",
-                            Case::WrongEnd if movable => "no string there",
-                            Case::WrongEnd => "no string / wrong door",
-                            Case::NoDoor => "door missing",
-                            Case::Degree => "degree contradicts S",
-                        }
-                    ),
-                    style::bold(),
-                ),
-            }));
+            let st = if h.outcome.is_some() {
+                style::bold()
+            } else {
+                Style::new()
+            };
+            wrapped(
+                &mut lines,
+                &format!("outcome  {}", words.outcome),
+                st,
+                width,
+            );
         }
         None => {
+            let oracle = if app.run.choice.algorithm.pebble {
+                "marker"
+            } else {
+                "string"
+            };
             lines.push(match act.visiting {
                 Some(v) => Line::from(vec![
-                    Span::raw("looking for the string at "),
+                    Span::raw(format!("looking for the {oracle} at ")),
                     Span::styled(format!("v{v}"), t_style),
                 ]),
                 None => Line::styled("no hypothesis under test", style::dim()),
             });
-            lines.push(last_augmentation(app));
-            lines.push(Line::raw(""));
+            wrapped(&mut lines, &last_augmentation(app), Style::new(), width);
         }
     }
-    lines.push(Line::styled(
+    // The counts go in the bottom border, in the longest words that fit, so
+    // the rows above keep room for an outcome that wraps.
+    let plural = |n: u64, one: &str, many: &str| {
+        if n == 1 {
+            format!("1 {one}")
+        } else {
+            format!("{n} {many}")
+        }
+    };
+    let augs = plural(act.augmentations, "augmentation", "augmentations");
+    let tested = act.hypotheses_tested;
+    let counts = [
         format!(
-            "{} tested · {} augmentation{}",
-            match act.hypotheses_tested {
-                1 => "1 hypothesis".to_string(),
-                n => format!("{n} hypotheses"),
-            },
-            act.augmentations,
-            if act.augmentations == 1 { "" } else { "s" }
+            "{} tested · {augs}",
+            plural(tested, "hypothesis", "hypotheses")
         ),
-        style::dim(),
-    ));
-    Paragraph::new(lines)
-        .block(super::panel("Hypothesis"))
-        .render(area, buf);
+        format!("{tested} tested · {augs}"),
+        format!("{tested} tested · {} aug.", act.augmentations),
+    ];
+    let mut block = super::panel("Hypothesis");
+    if let Some(c) = counts
+        .iter()
+        .find(|c| c.chars().count() + 4 <= usize::from(area.width))
+    {
+        block = block.title_bottom(Line::styled(format!(" {c} "), style::dim()));
+    }
+    Paragraph::new(lines).block(block).render(area, buf);
+}
+
+/// Pushes `text` as lines of at most `width` cells, continuations indented.
+fn wrapped(lines: &mut Vec<Line<'static>>, text: &str, st: Style, width: usize) {
+    for (i, piece) in super::wrap(text, width.saturating_sub(2).max(8))
+        .into_iter()
+        .enumerate()
+    {
+        let piece = if i == 0 { piece } else { format!("  {piece}") };
+        lines.push(Line::styled(piece, st));
+    }
 }
 
 /// The latest augmentation at or before the current position, in words.
-fn last_augmentation(app: &App) -> Line<'static> {
+fn last_augmentation(app: &App) -> String {
     let augs = &app.augmentations;
     let i = augs.partition_point(|&p| p <= app.position());
     if i == 0 {
-        return Line::styled("no augmentation yet", style::dim());
+        return "no augmentation yet".to_string();
     }
     let p = augs[i - 1];
     let step = app.timeline().crossings_within(p);
@@ -143,5 +149,5 @@ fn last_augmentation(app: &App) -> Line<'static> {
             format!("last: non-loop, new vertex v{new}")
         }
     };
-    Line::from(format!("{text} (step {step})"))
+    format!("{text} (step {step})")
 }

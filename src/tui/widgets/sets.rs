@@ -1,6 +1,7 @@
 //! S and U, with the entries the current step touches highlighted.
 
 use crate::event::{Event, Half};
+use crate::replay::count;
 use crate::tui::app::App;
 use crate::tui::style;
 use ratatui::buffer::Buffer;
@@ -20,8 +21,15 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let width = usize::from(area.width.saturating_sub(2));
     let rows = usize::from(area.height.saturating_sub(2));
     let mut lines = vec![
-        Line::from(format!("S  {} vertices · {} edges", map.n(), map.m())),
-        Line::from(format!("U  {} half-edges", map.u_len())),
+        Line::from(format!(
+            "S  {} · {}",
+            count(map.n() as u64, "vertex", "vertices"),
+            count(map.m() as u64, "edge", "edges")
+        )),
+        Line::from(format!(
+            "U  {}",
+            count(map.u_len() as u64, "half-edge", "half-edges")
+        )),
     ];
     // What the last event touched.
     let mut touched: Vec<Half> = Vec::new();

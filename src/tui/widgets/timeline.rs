@@ -9,16 +9,19 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget};
 
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
+    let more = if app.running() { "…" } else { "" };
     let info = format!(
-        " step {} / {}{} · {}",
+        " step {} / {}{more} · {}",
         app.step(),
         app.total(),
-        if app.running() { "…" } else { "" },
         play_state(app)
     );
-    let width = usize::from(area.width)
-        .saturating_sub(info.chars().count() + 2)
-        .max(10);
+    // The bar's width must not depend on the current step or speed, or every
+    // mark would jump when the step number gains a digit: room is kept for
+    // the widest label the run can show.
+    let widest = label_width(app.total(), more);
+    let info = format!("{info:<widest$}");
+    let width = usize::from(area.width).saturating_sub(widest + 2).max(10);
     let total = app.total().max(1);
     let cursor = (app.step() * (width - 1) / total).min(width - 1);
     let bar: String = (0..width)
@@ -50,12 +53,25 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             Span::raw("▏"),
             Span::styled(info, style::bold()),
         ]),
+        // The legend starts under the label, two cells past the last mark.
         Line::from(vec![
             Span::raw(" "),
             Span::styled(marks, style::dim()),
-            Span::raw(" "),
-            Span::styled("L loop · n new vertex", style::dim()),
+            Span::raw("  "),
+            Span::styled(LEGEND, style::dim()),
         ]),
     ];
     Paragraph::new(lines).render(area, buf);
+}
+
+const LEGEND: &str = "L = loop · n = new vertex";
+
+/// The widest label a run of `total` crossings shows: the step at its most
+/// digits, the widest play state and speed.
+fn label_width(total: usize, more: &str) -> usize {
+    let digits = total.to_string().len();
+    let fastest = crate::tui::app::SPEEDS.last().copied().unwrap_or(1);
+    let state = format!("▶ playing {fastest}/s").chars().count();
+    let label = 6 + digits + 3 + digits + more.chars().count() + 3 + state;
+    label.max(LEGEND.chars().count() + 1)
 }
