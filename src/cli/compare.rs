@@ -27,6 +27,8 @@ pub struct CompareArgs {
     /// Stop each run after this many crossings.
     #[arg(long)]
     pub max_crossings: Option<u64>,
+    #[command(flatten)]
+    pub save: super::step::SaveArgs,
 }
 
 /// The two choices, lengths handed out to the algorithms that take one.
@@ -73,14 +75,16 @@ pub fn run(args: CompareArgs) -> CliResult {
             args.max_crossings,
             BUFFER,
         );
-        App::live(
+        let mut app = App::live(
             Run {
                 scenario: scenario.clone(),
                 choice,
                 max_crossings: args.max_crossings,
             },
             live,
-        )
+        );
+        args.save.apply(&mut app);
+        app
     };
     let mut compare = Compare::new(side(ca), side(cb));
     clew::tui::run_in_terminal(&mut compare)

@@ -28,12 +28,36 @@ pub struct StepArgs {
     /// Stop the run after this many crossings.
     #[arg(long)]
     pub max_crossings: Option<u64>,
+    #[command(flatten)]
+    pub save: SaveArgs,
 }
 
 #[derive(Args, Debug)]
 pub struct ReplayArgs {
     /// A trace file (from `s` in the stepper or `clew run --trace-out`).
     pub trace: PathBuf,
+    #[command(flatten)]
+    pub save: SaveArgs,
+}
+
+/// Where the stepper's `s` writes.
+#[derive(Args, Debug, Default)]
+pub struct SaveArgs {
+    /// The directory `s` saves traces into (default: the current directory).
+    #[arg(long, value_name = "DIR")]
+    pub save_dir: Option<PathBuf>,
+    /// Make `s` save gzipped traces (.ron.gz), as `S` does.
+    #[arg(long)]
+    pub save_gzip: bool,
+}
+
+impl SaveArgs {
+    pub fn apply(&self, app: &mut App) {
+        if let Some(dir) = &self.save_dir {
+            app.save_to(dir);
+        }
+        app.save_gzipped(self.save_gzip);
+    }
 }
 
 fn default_algorithm() -> &'static str {
@@ -60,7 +84,7 @@ pub fn step(args: StepArgs) -> CliResult {
     let scenario = clew::scenario::load(&args.scenario).map_err(Failure::input)?;
     let name = args.algo.unwrap_or_else(|| default_algorithm().to_string());
     let choice = Choice::new(&name, args.length).map_err(Failure::input)?;
-    live(scenario, choice, args.max_crossings)
+    live(scenario, choice, args.max_crossings, &args.save)
 }
 
 /// `clew replay`: a saved trace, with no rerun. Its events are checked
@@ -75,6 +99,8 @@ pub fn replay(args: ReplayArgs) -> CliResult {
         max_crossings: file.trace.max_crossings,
     };
     let mut app = App::replay(run, timeline, file.trace);
+    app.replaying(&args.trace);
+    args.save.apply(&mut app);
     clew::tui::run_in_terminal(&mut app).map_err(|e| Failure::failed(format!("the stepper: {e}")))
 }
 
@@ -82,10 +108,20 @@ pub fn replay(args: ReplayArgs) -> CliResult {
 pub fn default() -> CliResult {
     need_terminal("clew (the stepper)")?;
     let choice = Choice::new(default_algorithm(), None).map_err(Failure::failed)?;
-    live(clew::scenario::builtin(), choice, None)
+    live(
+        clew::scenario::builtin(),
+        choice,
+        None,
+        &SaveArgs::default(),
+    )
 }
 
-fn live(scenario: Scenario, choice: Choice, max_crossings: Option<u64>) -> CliResult {
+fn live(
+    scenario: Scenario,
+    choice: Choice,
+    max_crossings: Option<u64>,
+    save: &SaveArgs,
+) -> CliResult {
     let handle = clew::run::spawn(
         std::sync::Arc::clone(&scenario.world),
         choice,
@@ -100,5 +136,6 @@ fn live(scenario: Scenario, choice: Choice, max_crossings: Option<u64>) -> CliRe
         },
         handle,
     );
+    save.apply(&mut app);
     clew::tui::run_in_terminal(&mut app).map_err(|e| Failure::failed(format!("the stepper: {e}")))
 }

@@ -31,7 +31,11 @@ pub enum Action {
     /// `p`: show or hide the pseudocode panel.
     TogglePseudocode,
     Save,
+    /// `S`: save gzipped.
+    SaveGzip,
     Help,
+    /// Scroll the open help by this many lines (negative: up).
+    HelpScroll(i16),
     LogUp,
     LogDown,
     Quit,
@@ -56,8 +60,15 @@ pub fn for_key(key: KeyEvent, mode: &Mode, help: bool) -> Option<Action> {
             _ => None,
         };
     }
-    if help && matches!(key.code, KeyCode::Esc) {
-        return Some(Action::Cancel);
+    if help {
+        match key.code {
+            KeyCode::Esc => return Some(Action::Cancel),
+            KeyCode::Up => return Some(Action::HelpScroll(-1)),
+            KeyCode::Down => return Some(Action::HelpScroll(1)),
+            KeyCode::PageUp => return Some(Action::HelpScroll(-10)),
+            KeyCode::PageDown => return Some(Action::HelpScroll(10)),
+            _ => {}
+        }
     }
     Some(match key.code {
         KeyCode::Char(' ') => Action::TogglePlay,
@@ -75,6 +86,7 @@ pub fn for_key(key: KeyEvent, mode: &Mode, help: bool) -> Option<Action> {
         KeyCode::Tab => Action::ToggleView,
         KeyCode::Char('p') => Action::TogglePseudocode,
         KeyCode::Char('s') => Action::Save,
+        KeyCode::Char('S') => Action::SaveGzip,
         KeyCode::Char('?') => Action::Help,
         KeyCode::Up | KeyCode::PageUp => Action::LogUp,
         KeyCode::Down | KeyCode::PageDown => Action::LogDown,

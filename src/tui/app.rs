@@ -71,6 +71,8 @@ pub struct App {
     pub(crate) log_scroll: usize,
     pub(crate) mode: Mode,
     pub(crate) help: bool,
+    /// Lines the help overlay is scrolled down by.
+    pub(crate) help_scroll: usize,
     pub(crate) status: Option<String>,
     pub(crate) quit: bool,
     /// Positions just after each augmentation event.
@@ -84,8 +86,12 @@ pub struct App {
     trace: Option<Trace>,
     /// Events a live run may bring in before the stepper stops it.
     event_cap: usize,
-    /// Where `s` saves (`traces/` by default).
+    /// Where `s` saves (the current directory by default).
     save_dir: PathBuf,
+    /// Whether `s` saves gzipped (`S` always does).
+    save_gzip: bool,
+    /// The file a replay shows, which `s` need not write again.
+    replay_of: Option<PathBuf>,
     /// A typical edge length at those positions, for drawing self-loops.
     pub(crate) unit: f64,
 }
@@ -113,6 +119,7 @@ impl App {
             log_scroll: 0,
             mode: Mode::Normal,
             help: false,
+            help_scroll: 0,
             status: Some(
                 "Space plays, → steps one crossing, p shows the pseudocode, ? explains the screen"
                     .into(),
@@ -124,7 +131,9 @@ impl App {
             positions,
             trace: None,
             event_cap: LIVE_EVENT_CAP,
-            save_dir: PathBuf::from("traces"),
+            save_dir: PathBuf::new(),
+            save_gzip: false,
+            replay_of: None,
             unit,
         }
     }
@@ -162,9 +171,29 @@ impl App {
         app
     }
 
-    /// Saves to `dir` instead of `traces/`.
+    /// Saves to `dir` instead of the current directory.
     pub fn save_to(&mut self, dir: &Path) {
         self.save_dir = dir.to_path_buf();
+    }
+
+    /// Makes `s` save gzipped (`.ron.gz`), as `S` does.
+    pub fn save_gzipped(&mut self, gzip: bool) {
+        self.save_gzip = gzip;
+    }
+
+    /// Names the file this replay shows: the header says so, and `s` does
+    /// not write a copy of it.
+    pub fn replaying(&mut self, file: &Path) {
+        self.replay_of = Some(file.to_path_buf());
+    }
+
+    pub fn saves_gzipped(&self) -> bool {
+        self.save_gzip
+    }
+
+    /// The file a replay shows.
+    pub fn replay_file(&self) -> Option<&Path> {
+        self.replay_of.as_deref()
     }
 
     /// A run still going on its own thread; `drain` brings its events in.
@@ -491,8 +520,8 @@ impl App {
                 {
                     if k > self.total() {
                         self.status = Some(format!(
-                            "the run has {} crossings{}; went to the last",
-                            self.total(),
+                            "the run has {}{}; went to the last",
+                            crate::replay::count(self.total() as u64, "crossing", "crossings"),
                             if self.running() { " so far" } else { "" }
                         ));
                     }
@@ -510,8 +539,18 @@ impl App {
                 }
             }
             Action::TogglePseudocode => self.pseudocode = !self.pseudocode,
-            Action::Save => self.save(),
-            Action::Help => self.help = !self.help,
+            Action::Save => self.save(self.save_gzip),
+            Action::SaveGzip => self.save(true),
+            Action::Help => {
+                self.help = !self.help;
+                self.help_scroll = 0;
+            }
+            Action::HelpScroll(by) => {
+                self.help_scroll = self
+                    .help_scroll
+                    .saturating_add_signed(isize::from(by))
+                    .min(super::widgets::help::max_scroll());
+            }
             Action::LogUp => {
                 self.log_scroll = (self.log_scroll + 1).min(self.pos.saturating_sub(1))
             }
@@ -521,9 +560,17 @@ impl App {
     }
 
     /// `s`: writes the run as a trace under the save directory, with a fresh
-    /// name from the scenario, the algorithm and the time.
-    fn save(&mut self) {
-        self.status = Some(match self.save_now() {
+    /// name from the scenario, the algorithm and the time; a replay is its
+    /// file already.
+    fn save(&mut self, gzip: bool) {
+        if let Some(file) = &self.replay_of {
+            self.status = Some(format!(
+                "this is {} already (clew replay opens it again)",
+                file.display()
+            ));
+            return;
+        }
+        self.status = Some(match self.save_now_as(gzip) {
             Ok(path) => format!("saved {} (`clew replay` opens it)", path.display()),
             Err(why) => format!("not saved: {why}"),
         });
@@ -531,6 +578,11 @@ impl App {
 
     /// Saves and returns the path written.
     pub fn save_now(&mut self) -> Result<PathBuf, String> {
+        self.save_now_as(self.save_gzip)
+    }
+
+    /// Saves, gzipped or not, and returns the path written.
+    pub fn save_now_as(&mut self, gzip: bool) -> Result<PathBuf, String> {
         let trace = match (&self.trace, &self.outcome) {
             (Some(t), _) => Trace {
                 events: self.timeline.events().to_vec(),
@@ -558,7 +610,7 @@ impl App {
             &self.run.scenario.spec.name,
             &self.run.choice.label(),
             now,
-            "ron",
+            if gzip { "ron.gz" } else { "ron" },
         );
         crate::trace::save(&path, &trace, false).map_err(|e| e.to_string())?;
         Ok(path)

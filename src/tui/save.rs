@@ -1,5 +1,6 @@
 //! Where `s` saves: a default name from the scenario, the algorithm and the
-//! time, under `traces/`, never one that exists.
+//! time, in the save directory (the current one unless `--save-dir` says
+//! otherwise), never one that exists.
 
 use std::path::{Path, PathBuf};
 

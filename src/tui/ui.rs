@@ -18,7 +18,7 @@ impl Widget for &App {
             return;
         }
         let mut outer = Block::bordered()
-            .title(widgets::header::title(self))
+            .title(widgets::header::title(self, area.width))
             .title_top(widgets::header::counter(self).right_aligned());
         // polish: a status too long for the border wraps onto rows of its own.
         let status_rows = widgets::status::rows(self.status(), area.width);

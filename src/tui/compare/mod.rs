@@ -33,6 +33,7 @@ pub struct Compare {
     owed: f64,
     pub(crate) mode: Mode,
     pub(crate) help: bool,
+    pub(crate) help_scroll: usize,
     /// Whether the pseudocode replaces the world panes (`p`).
     pub(crate) pseudocode: bool,
     pub(crate) status: Option<String>,
@@ -49,6 +50,7 @@ impl Compare {
             owed: 0.0,
             mode: Mode::Normal,
             help: false,
+            help_scroll: 0,
             pseudocode: false,
             status: Some(
                 "→ steps both by a crossing, } both to the next augmentation, ? explains".into(),
@@ -98,23 +100,58 @@ impl Compare {
         }
     }
 
-    /// `}`: both to just after augmentation k, one more than the further side.
+    /// `}`: both to just after augmentation k, one more than the further
+    /// side. A side with no augmentation k goes to (or stays at) its last.
     fn next_augmentation(&mut self) {
         let k = self.sides.iter().map(Self::count).max().unwrap_or(0) + 1;
-        let mut moved = false;
-        for side in &mut self.sides {
-            let target = Self::after(side, k).unwrap_or(side.timeline().len());
-            if target != side.position() {
-                side.show(target);
-                moved = true;
+        let have: Vec<bool> = self
+            .sides
+            .iter()
+            .map(|s| Self::after(s, k).is_some())
+            .collect();
+        let yet = if self.running() {
+            " yet (a run is still going)"
+        } else {
+            ""
+        };
+        if !have.contains(&true) {
+            // Nothing to move to: saying "after augmentation k" here would
+            // name one that does not exist.
+            self.status = Some(format!(
+                "no augmentation after {}{yet}: both sides stay where they are",
+                k - 1
+            ));
+            return;
+        }
+        let mut short = Vec::new();
+        for ((side, has), name) in self.sides.iter_mut().zip(&have).zip(["A", "B"]) {
+            let j = if *has {
+                k
+            } else {
+                short.push(format!(
+                    "{name} has only {}{yet}, and stays at its last",
+                    crate::replay::count(
+                        side.augmentation_positions().len() as u64,
+                        "augmentation",
+                        "augmentations"
+                    )
+                ));
+                side.augmentation_positions().len()
+            };
+            if let Some(p) = Self::after(side, j).filter(|&p| *has || p > side.position()) {
+                side.show(p);
             }
         }
-        self.status = Some(if moved {
-            format!("both sides just after augmentation {k}: S has {k} edges on each side")
-        } else if self.running() {
-            "no augmentation after this one yet (a run is still going)".into()
+        self.status = Some(if short.is_empty() {
+            format!(
+                "both sides just after augmentation {k}: S has {} on each side",
+                crate::replay::count(k as u64, "edge", "edges")
+            )
         } else {
-            "no augmentation after this one".into()
+            format!(
+                "just after augmentation {k} where there is one; {}",
+                short.join("; ")
+            )
         });
     }
 
@@ -140,20 +177,25 @@ impl Compare {
         }
         self.status = Some(match k {
             0 => "both sides at the start".into(),
-            k => format!("both sides just after augmentation {k}: S has {k} edges on each side"),
+            k => format!(
+                "both sides just after augmentation {k}: S has {} on each side",
+                crate::replay::count(k as u64, "edge", "edges")
+            ),
         });
     }
 
     /// `s`: both runs as traces, each under its side's save directory.
-    fn save(&mut self) {
+    fn save(&mut self, gzip: bool) {
         let saved: Vec<String> = self
             .sides
             .iter_mut()
             .zip(["A", "B"])
-            .map(|(side, name)| match side.save_now() {
-                Ok(path) => format!("{name} saved {}", path.display()),
-                Err(why) => format!("{name} not saved: {why}"),
-            })
+            .map(
+                |(side, name)| match side.save_now_as(gzip || side.saves_gzipped()) {
+                    Ok(path) => format!("{name} saved {}", path.display()),
+                    Err(why) => format!("{name} not saved: {why}"),
+                },
+            )
             .collect();
         self.status = Some(saved.join(" · "));
     }
@@ -227,8 +269,18 @@ impl Compare {
                 self.help = false;
             }
             Action::TogglePseudocode => self.pseudocode = !self.pseudocode,
-            Action::Save => self.save(),
-            Action::Help => self.help = !self.help,
+            Action::Save => self.save(false),
+            Action::SaveGzip => self.save(true),
+            Action::Help => {
+                self.help = !self.help;
+                self.help_scroll = 0;
+            }
+            Action::HelpScroll(by) => {
+                self.help_scroll = self
+                    .help_scroll
+                    .saturating_add_signed(isize::from(by))
+                    .min(ui::max_help_scroll());
+            }
             Action::LogUp | Action::LogDown => {}
             Action::Quit => self.quit = true,
         }

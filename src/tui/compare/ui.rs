@@ -6,9 +6,9 @@ use crate::replay::count;
 use crate::tui::app::{App, Mode};
 use crate::tui::{style, ui, widgets};
 use ratatui::buffer::Buffer;
-use ratatui::layout::{Constraint, Flex, Layout, Rect};
+use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Clear, Paragraph, Widget, Wrap};
+use ratatui::widgets::{Block, Paragraph, Widget};
 
 impl Widget for &Compare {
     fn render(self, area: Rect, buf: &mut Buffer) {
@@ -33,20 +33,21 @@ impl Widget for &Compare {
                 )),
             ]))
             .title_top(Line::raw(format!(" {state} {}/s ", self.speed())).right_aligned());
-        if let Some(status) = self.status() {
-            outer = outer.title_bottom(Line::from(Span::styled(
-                format!(" {status} "),
-                style::bold(),
-            )));
+        // A status too long for the border wraps onto rows of its own.
+        let status_rows = widgets::status::rows(self.status(), area.width);
+        if let Some(title) = widgets::status::title(self.status(), area.width) {
+            outer = outer.title_bottom(title);
         }
         let inner = outer.inner(area);
         outer.render(area, buf);
-        let [main, summary, keys] = Layout::vertical([
+        let [main, summary, keys, status] = Layout::vertical([
             Constraint::Fill(1),
             Constraint::Length(2),
             Constraint::Length(1),
+            Constraint::Length(status_rows),
         ])
         .areas(inner);
+        widgets::status::render(self.status().filter(|_| status_rows > 0), status, buf);
         let columns: [Rect; 2] =
             Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)])
                 .areas(main);
@@ -57,7 +58,7 @@ impl Widget for &Compare {
         totals(self, summary, buf);
         key_line(self, keys, buf);
         if self.help_shown() {
-            help(inner, buf);
+            help(self.help_scroll, inner, buf);
         }
     }
 }
@@ -75,17 +76,26 @@ fn side(app: &App, name: &str, code: bool, area: Rect, buf: &mut Buffer) {
     .areas(area);
     let more = if app.running() { "…" } else { "" };
     let augs = app.observer().activity().augmentations;
-    Paragraph::new(Line::from(vec![
-        Span::styled(
-            format!(" {name} · {} ", app.run.choice.label()),
-            style::bold(),
+    let (k, n) = (app.step(), app.total());
+    let name = format!(" {name} · {} ", app.run.choice.label());
+    // The longest that fits, one cell short of the column so the two
+    // headers never run together.
+    let room = usize::from(head.width).saturating_sub(name.chars().count() + 1);
+    let rest = [
+        format!(
+            "· step {k} / {n}{more} · {}",
+            count(augs, "augmentation", "augmentations")
         ),
-        Span::raw(format!(
-            "· step {} / {}{more} · {augs} augmentation{}",
-            app.step(),
-            app.total(),
-            if augs == 1 { "" } else { "s" }
-        )),
+        format!("· step {k} / {n}{more} · {augs} aug."),
+        format!("· {k}/{n}{more} · {augs} aug."),
+        format!("· {k}/{n}{more}"),
+    ]
+    .into_iter()
+    .find(|r| r.chars().count() <= room)
+    .unwrap_or_default();
+    Paragraph::new(Line::from(vec![
+        Span::styled(name, style::bold()),
+        Span::raw(rest),
     ]))
     .render(head, buf);
     if code {
@@ -150,81 +160,25 @@ fn key_line(c: &Compare, area: Rect, buf: &mut Buffer) {
             Span::styled(format!("{digits}_"), style::touched()),
             Span::raw("   (Enter goes, Esc cancels)"),
         ]),
-        Mode::Normal => widgets::keys::line(KEY_LINE, area.width),
+        Mode::Normal => widgets::keys::line(widgets::keys::COMPARE, area.width),
     };
     Paragraph::new(line).render(area, buf);
 }
 
-/// The key line, most useful first.
-const KEY_LINE: &[(&str, &str)] = &[
-    ("space", "play"),
-    ("←/→", "step both"),
-    ("{ }", "augmentation k"),
-    ("[ ]", "event"),
-    ("p", "code"),
-    ("s", "save"),
-    ("g", "go to"),
-    ("+/-", "speed"),
-    ("Tab", "view"),
-    ("?", "help"),
-    ("q", "quit"),
+const NOTES: &[&str] = &[
+    "Two runs on one world. Stepping by crossings keeps both at the same \
+     step k; } and { align them by augmentation count instead: after k \
+     augmentations each map S holds k edges, so the costs show what each \
+     algorithm paid for the same amount of map.",
+    "\"now\" compares the crossings up to the shown steps, the line under \
+     it the whole runs (so far, while a live run goes on).",
 ];
 
-const KEYS: &[(&str, &str)] = &[
-    ("Space", "play or pause both, crossing by crossing"),
-    ("→ or l", "one crossing forward on each side"),
-    ("← or h", "one crossing back on each side"),
-    (
-        "} and {",
-        "both to just after their next / previous augmentation k",
-    ),
-    (
-        "] and [",
-        "each side to its next / previous hypothesis result",
-    ),
-    ("Home, End", "both to the start, to the end"),
-    ("+ and -", "play faster / slower (crossings per second)"),
-    ("g N Enter", "both to step N"),
-    ("Tab", "world panes: ground truth / the robot's map S"),
-    ("p", "pseudocode of both algorithms in place of the worlds"),
-    ("s", "save both runs as traces (clew replay opens each)"),
-    ("?", "this help (Esc closes it)"),
-    ("q, Esc", "quit"),
-];
+/// How far compare's help can scroll at the smallest screen.
+pub(super) fn max_help_scroll() -> usize {
+    widgets::help::max_scroll_of(widgets::keys::COMPARE, NOTES)
+}
 
-fn help(area: Rect, buf: &mut Buffer) {
-    let [area] = Layout::horizontal([Constraint::Length(78)])
-        .flex(Flex::Center)
-        .areas(area);
-    let [area] = Layout::vertical([Constraint::Length(24)])
-        .flex(Flex::Center)
-        .areas(area);
-    Clear.render(area, buf);
-    let mut lines: Vec<Line> = KEYS
-        .iter()
-        .map(|(k, w)| {
-            Line::from(vec![
-                Span::styled(format!(" {k:<11}"), style::bold()),
-                Span::raw(*w),
-            ])
-        })
-        .collect();
-    lines.push(Line::raw(""));
-    for text in [
-        "Two runs on one world. Stepping by crossings keeps both at the same \
-         step k; } and { align them by augmentation count instead: after k \
-         augmentations each map S holds k edges, so the costs show what each \
-         algorithm paid for the same amount of map.",
-        "\"now\" compares the crossings up to the shown steps, the line under \
-         it the whole runs (so far, while a live run goes on).",
-    ] {
-        lines.push(Line::raw(format!(" {text}")));
-    }
-    Paragraph::new(lines)
-        .wrap(Wrap { trim: false })
-        .block(Block::bordered().title(Span::styled(
-            " Compare · keys (? or Esc closes) ",
-            style::title(),
-        )))
-        .render(area, buf);
+fn help(scroll: usize, area: Rect, buf: &mut Buffer) {
+    widgets::help::overlay("Compare", widgets::keys::COMPARE, NOTES, scroll, area, buf);
 }

@@ -4,15 +4,31 @@ use crate::tui::app::App;
 use crate::tui::style;
 use ratatui::text::{Line, Span};
 
-pub fn title(app: &App) -> Line<'static> {
-    Line::from(vec![
-        Span::styled(" clew ", style::bold()),
-        Span::raw(format!(
-            "· {} · {} ",
-            app.run.scenario.spec.name,
-            app.run.choice.label()
-        )),
-    ])
+/// The title along the top border of a screen `width` cells wide, beside
+/// the counter: a replay names its file, as a path or by its name alone,
+/// whichever leaves the counter room.
+pub fn title(app: &App, width: u16) -> Line<'static> {
+    let room = usize::from(width).saturating_sub(counter(app).width() + 3);
+    let name = app.run.scenario.spec.name.as_str();
+    let label = app.run.choice.label();
+    let mut whats = vec![String::new()];
+    if let Some(file) = app.replay_file() {
+        let short = file
+            .file_name()
+            .map_or(file.as_os_str(), |f| f)
+            .to_string_lossy();
+        whats = vec![
+            format!(" · replay of {}", file.display()),
+            format!(" · replay of {short}"),
+            " · replay".to_string(),
+        ];
+    }
+    let rest = whats
+        .iter()
+        .map(|what| format!("· {name} · {label}{what} "))
+        .find(|t| t.chars().count() + 6 <= room)
+        .unwrap_or_else(|| format!("· {label}{} ", whats.last().map_or("", |w| w)));
+    Line::from(vec![Span::styled(" clew ", style::bold()), Span::raw(rest)])
 }
 
 /// "step k / total", in crossings; "…" while a live run is still going.
