@@ -121,8 +121,7 @@ impl App {
             help: false,
             help_scroll: 0,
             status: Some(
-                "Space plays, → steps one crossing, p shows the pseudocode, ? explains the screen"
-                    .into(),
+                "Space plays, → steps a crossing, p shows the pseudocode, ? explains".into(),
             ),
             quit: false,
             augmentations: Vec::new(),

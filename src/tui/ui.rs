@@ -45,7 +45,7 @@ impl Widget for &App {
         let [left, right] =
             Layout::horizontal([Constraint::Fill(1), Constraint::Length(right_width)]).areas(main);
         // polish: the Costs panel needs its rows to show every number.
-        let bottom = widgets::costs::HEIGHT.min(left.height / 2);
+        let bottom = widgets::costs::HEIGHT.min(left.height.saturating_sub(6));
         let [world, lower] =
             Layout::vertical([Constraint::Fill(1), Constraint::Length(bottom)]).areas(left);
         let [sets, costs] =

@@ -52,13 +52,20 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     if lines.is_empty() {
         lines.push(Line::styled("  (nothing has happened yet)", style::dim()));
     }
-    let title = if app.log_scroll > 0 {
-        format!("Log · {} back (↓ returns)", app.log_scroll)
+    let titles = if app.log_scroll > 0 {
+        vec![
+            format!("Log · {} back (↓ returns)", app.log_scroll),
+            format!("Log · {} back", app.log_scroll),
+        ]
     } else {
-        "Log · step, event (↑ scrolls back)".to_string()
+        vec![
+            "Log · step, event (↑ scrolls back)".to_string(),
+            "Log · ↑ scrolls back".to_string(),
+        ]
     };
+    let titles: Vec<&str> = titles.iter().map(String::as_str).chain(["Log"]).collect();
     Paragraph::new(lines)
-        .block(super::panel(&title))
+        .block(super::panel_fit(&titles, area.width))
         .render(area, buf);
 }
 

@@ -20,7 +20,10 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let listing = pseudocode::listing(app.run.choice.name());
     let span = current(app);
     let width = usize::from(area.width.saturating_sub(2)).max(12);
-    let mut lines: Vec<Line> = vec![Line::styled(listing.title, style::dim())];
+    let mut lines: Vec<Line> = super::wrap(listing.title, width)
+        .into_iter()
+        .map(|l| Line::styled(l, style::dim()))
+        .collect();
     let mut first_lit = None;
     let mut number = 0;
     for row in listing.rows {
@@ -61,15 +64,17 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         _ => 0,
     };
     let lines: Vec<Line> = lines.into_iter().skip(skip).collect();
-    let title = format!(
-        "Pseudocode · {} · p hides",
-        if listing.paper {
-            "the paper's numbering"
-        } else {
-            "clew's numbering"
-        }
+    let numbering = if listing.paper {
+        "the paper's numbering"
+    } else {
+        "clew's numbering"
+    };
+    let full = format!("Pseudocode · {numbering} · p hides");
+    let shorter = format!("Pseudocode · {numbering}");
+    let mut block = super::panel_fit(
+        &[&full, &shorter, "Pseudocode · p hides", "Pseudocode"],
+        area.width,
     );
-    let mut block = super::panel(&title);
     if let Some(s) = span {
         let which = if s.first == s.last {
             format!(" line {} ", s.first)

@@ -55,7 +55,10 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     }
     Paragraph::new(lines)
         .wrap(Wrap { trim: false })
-        .block(super::panel("Senses · the robot's own view"))
+        .block(super::panel_fit(
+            &["Senses · the robot's own view", "Senses"],
+            area.width,
+        ))
         .render(area, buf);
 }
 

@@ -20,17 +20,23 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let act = obs.activity();
     let width = usize::from(area.width.saturating_sub(2));
     let rows = usize::from(area.height.saturating_sub(2));
-    let mut lines = vec![
-        Line::from(format!(
-            "S  {} · {}",
-            count(map.n() as u64, "vertex", "vertices"),
-            count(map.m() as u64, "edge", "edges")
-        )),
-        Line::from(format!(
-            "U  {}",
-            count(map.u_len() as u64, "half-edge", "half-edges")
-        )),
-    ];
+    let (vertices, edges) = (
+        count(map.n() as u64, "vertex", "vertices"),
+        count(map.m() as u64, "edge", "edges"),
+    );
+    let one = format!("S  {vertices} · {edges}");
+    let mut lines = if one.chars().count() <= width {
+        vec![Line::from(one)]
+    } else {
+        vec![
+            Line::from(format!("S  {vertices}")),
+            Line::from(format!("   {edges}")),
+        ]
+    };
+    lines.push(Line::from(format!(
+        "U  {}",
+        count(map.u_len() as u64, "half-edge", "half-edges")
+    )));
     // What the last event touched.
     let mut touched: Vec<Half> = Vec::new();
     match obs.last_event() {
@@ -106,6 +112,9 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         lines.push(Line::from(spans));
     }
     Paragraph::new(lines)
-        .block(super::panel("Sets · ▸ this step touches"))
+        .block(super::panel_fit(
+            &["Sets · ▸ this step touches", "Sets · ▸ touched", "Sets"],
+            area.width,
+        ))
         .render(area, buf);
 }
