@@ -102,6 +102,8 @@ fn bad_files_exit_2_with_one_line() {
     }
 }
 
+/// `clew trace at FILE K` is the stepper's step K: the same position, the
+/// same costs, the hypothesis in the same words; `--event K` counts events.
 #[test]
 fn at_shows_the_replayed_state_for_every_algorithm() {
     for a in clew::algo::ALGORITHMS {
@@ -110,34 +112,78 @@ fn at_shows_the_replayed_state_for_every_algorithm() {
             .join(format!("{}-holes-5x5.ron", a.name));
         let t = clew::trace::load(&g).unwrap();
         let timeline = t.timeline().unwrap();
-        let k = timeline.len() / 2;
-        let (code, out, err) = clew(&["trace", "at", g.to_str().unwrap(), &k.to_string()]);
-        assert_eq!(code, 0, "{err}");
-        let state = timeline.at(k);
-        let body = state.body();
-        for want in [
-            format!("after {k} of {} events", timeline.len()),
-            format!("world vertex {} (degree {})", body.at(), body.degree()),
-            format!("U holds {} half-edges", state.map().u_len()),
-            format!("crossings   {} (", body.costs().total()),
-        ] {
-            assert!(out.contains(&want), "{}: want {want:?} in\n{out}", a.name);
-        }
         let total = timeline.crossing_count();
+        let run = clew::tui::Run {
+            scenario: t.scenario().unwrap(),
+            choice: t.choice().unwrap(),
+            max_crossings: t.max_crossings,
+        };
+        let mut app = clew::tui::App::replay(run, timeline.clone(), t.clone());
+        // A step whose crossing led to a rejection, where there is one.
+        let rejected = (1..total).find(|&k| {
+            let p = timeline.step_position(k);
+            timeline.events()[..p]
+                .iter()
+                .rev()
+                .take_while(|e| !e.is_crossing())
+                .any(|e| matches!(e, clew::event::Event::Reject { .. }))
+        });
+        for k in [0, total / 2, total].into_iter().chain(rejected) {
+            let (code, out, err) = clew(&["trace", "at", g.to_str().unwrap(), &k.to_string()]);
+            assert_eq!(code, 0, "{err}");
+            app.go_to_step(k);
+            let p = app.position();
+            assert_eq!(p, timeline.step_position(k), "{}", a.name);
+            let state = app.observer();
+            let body = state.body();
+            for want in [
+                format!(
+                    "at step {k} of {total} (after {p} of {} events)",
+                    timeline.len()
+                ),
+                format!("world vertex {} (degree {})", body.at(), body.degree()),
+                format!("crossings   {} (", body.costs().total()),
+            ] {
+                assert!(
+                    out.contains(&want),
+                    "{} step {k}: want {want:?} in\n{out}",
+                    a.name
+                );
+            }
+            let screen = clew::tui::render_text(&app, 160, 50);
+            if let Some(h) = &state.activity().hypothesis {
+                let words = clew::replay::reading::words(a.name, h);
+                let claim = words.claim.concat();
+                assert!(out.contains(&format!("hypothesis  {claim}")), "{out}");
+                assert!(
+                    screen.contains(&claim),
+                    "{} step {k}: {claim}\n{screen}",
+                    a.name
+                );
+                let outcome = format!("outcome  {}", words.outcome);
+                assert!(screen.contains(&outcome), "{screen}");
+                assert!(out.contains(&format!("outcome {}", words.outcome)), "{out}");
+            }
+            if Some(k) == rejected {
+                assert!(out.contains("rejected"), "{} step {k}: {out}", a.name);
+            }
+        }
+        let k = timeline.len() / 2;
         let (code, out, _) = clew(&[
             "trace",
             "at",
             g.to_str().unwrap(),
-            &total.to_string(),
-            "--crossing",
+            &k.to_string(),
+            "--event",
         ]);
         assert_eq!(code, 0);
         assert!(
-            out.contains(&format!("({total} of {total} crossings)")),
+            out.contains(&format!("(after {k} of {} events)", timeline.len())),
             "{out}"
         );
         let (code, _, err) = clew(&["trace", "at", g.to_str().unwrap(), "999999"]);
         assert_eq!(code, 2, "{err}");
+        assert!(err.contains("past the end"), "{err}");
     }
 }
 

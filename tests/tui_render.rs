@@ -287,10 +287,10 @@ fn golden_traces_replay_in_the_stepper() {
 }
 
 /// Worked by hand: fixed-epsilon on the triangle. The string is tied at v0
-/// pointing at door 0; e = (v0, door 0) leads to an unknown v_u; the only
-/// other half-edge (v0, door 1) is hypothesis 1 of 1, "v_u is v0 entered by
-/// door 1", whose test path has no crossing and then the arrival door 1. No
-/// string at v_u: rejected after 0 steps (case 2), and v_u becomes v1.
+/// pointing at door 0; e = (v0, 0) leads to an unknown v_u; the only other
+/// half-edge (v0, 1) is hypothesis 1 of 1, "v_u is v0 entered by its door
+/// 1", whose test path has no crossing and then the arrival door 1 of v0. No
+/// string at v_u: rejected after 0 crossings (case 2), and v_u becomes v1.
 #[test]
 fn fixed_epsilon_on_the_triangle_by_hand() {
     let mut app = recorded(cycle(3), "fixed-epsilon", None);
@@ -305,17 +305,17 @@ fn fixed_epsilon_on_the_triangle_by_hand() {
     assert_eq!(app.step(), 1);
     let text = screen(&app);
     for want in [
-        "e  = (v0, door 0)  → v_u (crossed)",
-        "h' 1 of 1 = (v0, door 1): v_u is v0?",
-        "path: no crossing → in by 1",
+        "e  = (v0, 0) → v_u crossed",
+        "h' 1 of 1 = (v0, 1): v_u is v0?",
+        "path: no crossing → in by (v0, 1)",
         "outcome  rejected (case 2): no string / wrong door",
-        "S  1 vertices · 0 edges",
-        "U  1 half-edges",
+        "S  1 vertex · 0 edges",
+        "U  1 half-edge",
         "e(v0,0) (v0,1)",
         "degree 2 · door 0 = entry door, clockwise",
         "tied end not here",
-        "h1 of 1 = (v0, door 1): no walk → in by",
-        "h1 = (v0, door 1) rejected: no string, or",
+        "h1 of 1 = (v0, 1): no walk → in by (v0, 1)",
+        "h1 = (v0, 1) rejected: no string, or",
         "explore        1",
     ] {
         assert!(text.contains(want), "missing {want:?} in\n{text}");

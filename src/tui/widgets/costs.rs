@@ -1,9 +1,9 @@
 //! Crossings so far, by intent, against the algorithm's bound. The same
 //! numbers `clew run` prints for the whole run.
 //!
-//! Every number is printed in full: the panel lays its items out in two
-//! columns when it is wide enough and in one otherwise, and the screen gives
-//! it the rows the one-column layout needs ([`HEIGHT`]).
+//! Every number is printed in full: the screen gives the panel the rows its
+//! one-column layout needs ([`HEIGHT`]); with fewer it uses two columns
+//! where they fit.
 
 use crate::event::Intent;
 use crate::tui::app::App;
@@ -61,10 +61,13 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         .chain(Intent::ALL.iter().map(|&i| costs.get(i).to_string().len()))
         .max()
         .unwrap_or(1);
+    // Numbers line up in a column of their own where there is room.
+    let value_w = value_w.max(7.min(width.saturating_sub(label_w)));
     let column = label_w + value_w;
     let gap = 3;
     let mut lines: Vec<Line> = Vec::new();
-    if width >= 2 * column + gap {
+    // One column reads best; two only when the rows are too few for one.
+    if rows < 7 && width >= 2 * column + gap {
         items.push(bound);
         items.extend(intents);
         for pair in items.chunks(2) {

@@ -116,6 +116,10 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
 
 /// Pushes `text` as lines of at most `width` cells, continuations indented.
 fn wrapped(lines: &mut Vec<Line<'static>>, text: &str, st: Style, width: usize) {
+    if text.chars().count() <= width {
+        lines.push(Line::styled(text.to_string(), st));
+        return;
+    }
     for (i, piece) in super::wrap(text, width.saturating_sub(2).max(8))
         .into_iter()
         .enumerate()
