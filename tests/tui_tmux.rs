@@ -109,9 +109,9 @@ fn stepper_runs_in_tmux_and_restores_the_terminal() {
     s.keys(&["g", "1", "0", "Enter"]);
     s.wait_for("step 10", |t| t.contains("step 10 /"));
     s.keys(&["?"]);
-    s.wait_for("the help", |t| t.contains("Help · keys"));
+    s.wait_for("the help", |t| t.contains("┌ Help ·"));
     s.keys(&["Escape"]);
-    s.wait_for("the help to close", |t| !t.contains("Help · keys"));
+    s.wait_for("the help to close", |t| !t.contains("┌ Help ·"));
     s.keys(&["Tab"]);
     s.wait_for("the robot's map", |t| t.contains("the robot's map S"));
     s.keys(&["q"]);
@@ -168,7 +168,9 @@ fn without_a_terminal_step_says_so_and_exits_2() {
 }
 
 /// The acceptance walk: step, jump, save, quit; then `clew replay`
-/// the saved file and reach the same screen at the same step.
+/// the saved file and reach the same screen at the same step. `s` saves into
+/// the current directory, `S` gzipped; a replay names its file and does not
+/// save a copy of it.
 #[test]
 fn save_then_replay_reaches_the_same_screen() {
     let dir = tempfile::tempdir().unwrap();
@@ -186,32 +188,52 @@ fn save_then_replay_reaches_the_same_screen() {
     s.keys(&["g", "4", "0", "Enter"]);
     let live = s.wait_for("step 40", |t| t.contains("step 40 /"));
     s.keys(&["s"]);
-    let saved = s.wait_for("the save", |t| t.contains("saved traces/"));
+    let saved = s.wait_for("the save", |t| t.contains("saved lattice-4x4-"));
+    s.keys(&["S"]);
+    let gzipped = s.wait_for("the gzipped save", |t| t.contains(".ron.gz"));
     s.keys(&["q"]);
     s.wait_for("the shell", |t| t.contains("RESTORED"));
     drop(s);
 
-    let line = saved.lines().find(|l| l.contains("saved traces/")).unwrap();
-    let name = line
-        .split_whitespace()
-        .find(|w| w.starts_with("traces/"))
-        .unwrap();
-    let file = dir.path().join(name);
-    assert!(file.exists(), "{} was not written", file.display());
-    let files = std::fs::read_dir(dir.path().join("traces"))
-        .unwrap()
-        .count();
-    assert_eq!(files, 1);
+    let named = |screen: &str, ext: &str| {
+        screen
+            .split_whitespace()
+            .find(|w| w.starts_with("lattice-4x4-") && w.ends_with(ext))
+            .unwrap()
+            .to_string()
+    };
+    let name = named(&saved, ".ron");
+    assert!(dir.path().join(&name).exists(), "{name} was not written");
+    let gz = named(&gzipped, ".ron.gz");
+    let bytes = std::fs::read(dir.path().join(&gz)).unwrap();
+    assert_eq!(&bytes[..2], &[0x1f, 0x8b], "{gz} is gzip");
+    assert!(!dir.path().join("traces").exists(), "nothing under traces/");
+    let files = std::fs::read_dir(dir.path()).unwrap().count();
+    assert_eq!(files, 2);
 
     let r = Session::start_in("replay", &shell(&format!("replay {name}")), dir.path());
-    r.wait_for("the replay", |t| t.contains("step 0 /"));
+    r.wait_for("the replay", |t| {
+        t.contains("step 0 /") && t.contains(&format!("replay of {name}"))
+    });
     r.keys(&["g", "4", "0", "Enter"]);
     let replayed = r.wait_for("step 40", |t| t.contains("step 40 /"));
-    // Everything but the bottom border (the status message) is the same.
-    let body = |t: &str| t.lines().take(39).map(str::to_string).collect::<Vec<_>>();
+    // Everything but the borders (the title names the replay, the status
+    // differs) is the same.
+    let body = |t: &str| {
+        t.lines()
+            .skip(1)
+            .take(38)
+            .map(str::to_string)
+            .collect::<Vec<_>>()
+    };
     assert_eq!(body(&live), body(&replayed));
+    r.keys(&["s"]);
+    r.wait_for("no copy", |t| {
+        t.contains(&format!("this is {name} already"))
+    });
     r.keys(&["q"]);
     r.wait_for("the shell", |t| t.contains("RESTORED"));
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
 }
 
 #[test]

@@ -11,23 +11,26 @@ pub fn title(app: &App, width: u16) -> Line<'static> {
     let room = usize::from(width).saturating_sub(counter(app).width() + 3);
     let name = app.run.scenario.spec.name.as_str();
     let label = app.run.choice.label();
-    let mut whats = vec![String::new()];
+    let mut titles = vec![format!("· {name} · {label} ")];
     if let Some(file) = app.replay_file() {
         let short = file
             .file_name()
             .map_or(file.as_os_str(), |f| f)
-            .to_string_lossy();
-        whats = vec![
-            format!(" · replay of {}", file.display()),
-            format!(" · replay of {short}"),
-            " · replay".to_string(),
+            .to_string_lossy()
+            .into_owned();
+        titles = vec![
+            format!("· {name} · {label} · replay of {} ", file.display()),
+            format!("· {name} · {label} · replay of {short} "),
+            format!("· {label} · replay of {short} "),
+            format!("· replay of {short} "),
+            format!("· {name} · {label} · replay "),
         ];
     }
-    let rest = whats
-        .iter()
-        .map(|what| format!("· {name} · {label}{what} "))
+    let fallback = titles.last().cloned().unwrap_or_default();
+    let rest = titles
+        .into_iter()
         .find(|t| t.chars().count() + 6 <= room)
-        .unwrap_or_else(|| format!("· {label}{} ", whats.last().map_or("", |w| w)));
+        .unwrap_or(fallback);
     Line::from(vec![Span::styled(" clew ", style::bold()), Span::raw(rest)])
 }
 
