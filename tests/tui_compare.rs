@@ -181,3 +181,94 @@ fn p_shows_both_listings_and_s_saves_both_runs() {
         assert_eq!(t.events.len(), c.side(side).timeline().len());
     }
 }
+
+/// Past the last augmentation `}` stays put and says so, rather than naming
+/// an augmentation the world has no edge for.
+#[test]
+fn next_augmentation_past_the_last_stays_and_says_so() {
+    let mut c = compare("fixed-epsilon", "movable-epsilon");
+    let m = c.side(0).observer().world().m() as u64;
+    press(&mut c, &[KeyCode::Char('g')]);
+    press(
+        &mut c,
+        &[
+            KeyCode::Char('6'),
+            KeyCode::Char('0'),
+            KeyCode::Char('0'),
+            KeyCode::Char('0'),
+        ],
+    );
+    press(&mut c, &[KeyCode::Enter]);
+    let at = [c.side(0).position(), c.side(1).position()];
+    press(&mut c, &[KeyCode::Char('}')]);
+    let status = c.status().unwrap().to_string();
+    assert_eq!([c.side(0).position(), c.side(1).position()], at, "{status}");
+    assert!(
+        !status.contains(&format!("augmentation {}", m + 1)),
+        "{status}"
+    );
+    assert!(
+        status.contains(&format!("no augmentation after {m}")),
+        "{status}"
+    );
+    for (w, h) in [(80, 24), (120, 40)] {
+        let screen = render_text(&c, w, h);
+        let flat: String = screen
+            .lines()
+            .map(|l| l.trim_matches(|ch: char| ch == '│' || ch.is_whitespace()))
+            .collect::<String>()
+            .replace(' ', "");
+        assert!(flat.contains(&status.replace(' ', "")), "{screen}");
+    }
+    // One short of the last: } reaches it and says it is the last.
+    press(&mut c, &[KeyCode::Char('{'), KeyCode::Char('{')]);
+    assert_eq!(augmentations(c.side(0)), m - 1);
+    press(&mut c, &[KeyCode::Char('}')]);
+    assert!(
+        c.status()
+            .unwrap()
+            .contains(&format!("augmentation {m}, the last:")),
+        "{:?}",
+        c.status()
+    );
+}
+
+/// Each side's header fits its column and leaves a gap before the other's.
+#[test]
+fn side_headers_fit_with_a_gap() {
+    let mut c = compare("fixed-epsilon", "movable-epsilon");
+    press(&mut c, &[KeyCode::End]);
+    for (w, h) in [(80, 24), (100, 30), (120, 40), (160, 50), (200, 60)] {
+        let screen = render_text(&c, w, h);
+        let head = screen.lines().find(|l| l.contains(" A · ")).unwrap();
+        let b = head.find(" B · ").unwrap();
+        assert!(head[..b].ends_with(' '), "{w}×{h}: {head}");
+        assert!(!head.contains("augmentationsB"), "{head}");
+    }
+}
+
+/// `s` names both saved files in full, wrapped if need be.
+#[test]
+fn the_save_message_names_both_files_whole() {
+    let dir = tempfile::tempdir().unwrap();
+    let deep = dir
+        .path()
+        .join("a-long-directory-for-the-saved-traces-of-both-sides");
+    let mut a = recorded(holes(), "fixed-epsilon", None);
+    let mut b = recorded(holes(), "movable-epsilon", None);
+    a.save_to(&deep);
+    b.save_to(&deep);
+    let mut c = Compare::new(a, b);
+    press(&mut c, &[KeyCode::Char('s')]);
+    let status = c.status().unwrap().to_string();
+    assert!(status.contains("B saved"), "{status}");
+    for (w, h) in [(80, 24), (100, 30), (120, 40)] {
+        let screen = render_text(&c, w, h);
+        let flat: String = screen
+            .lines()
+            .map(|l| l.trim_matches(|ch: char| ch == '│' || ch.is_whitespace()))
+            .collect::<String>()
+            .replace(' ', "");
+        assert!(flat.contains(&status.replace(' ', "")), "{w}×{h}\n{screen}");
+    }
+}

@@ -473,3 +473,63 @@ fn a_live_run_opens_at_step_zero_like_a_replay() {
         "the first e is shown at step 0"
     );
 }
+
+/// A replay of a file is that file already: `s` says so and writes nothing,
+/// and `S` does not either; the title names the file.
+#[test]
+fn a_replay_of_a_file_is_not_saved_again() {
+    let dir = tempfile::tempdir().unwrap();
+    let file =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("traces/knots-door-cycle-5.ron");
+    let trace = clew::trace::load(&file).unwrap();
+    let run = clew::tui::Run {
+        scenario: trace.scenario().unwrap(),
+        choice: trace.choice().unwrap(),
+        max_crossings: trace.max_crossings,
+    };
+    let timeline = trace.timeline().unwrap();
+    let mut app = App::replay(run, timeline, trace);
+    app.replaying(&file);
+    app.save_to(dir.path());
+    for key in ['s', 'S'] {
+        press(&mut app, &[KeyCode::Char(key)]);
+        let status = app.status().unwrap();
+        assert_eq!(
+            status,
+            format!(
+                "this is {} already (clew replay opens it again)",
+                file.display()
+            )
+        );
+    }
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+    let screen = clew::tui::render_text(&app, 200, 40);
+    assert!(
+        screen.lines().next().unwrap().contains("replay of "),
+        "{screen}"
+    );
+}
+
+/// `S` saves gzipped, `s` plain, both into the save directory.
+#[test]
+fn shift_s_saves_gzipped() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut app = recorded(holes(), "fixed-epsilon", None);
+    app.save_to(dir.path());
+    press(&mut app, &[KeyCode::Char('S')]);
+    let status = app.status().unwrap().to_string();
+    let path = status.split_whitespace().nth(1).unwrap();
+    assert!(path.ends_with(".ron.gz"), "{status}");
+    let trace = clew::trace::load(std::path::Path::new(path)).unwrap();
+    assert_eq!(trace.events, app.timeline().events());
+    press(&mut app, &[KeyCode::Char('s')]);
+    assert!(
+        app.status()
+            .unwrap()
+            .split_whitespace()
+            .nth(1)
+            .unwrap()
+            .ends_with(".ron")
+    );
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
+}

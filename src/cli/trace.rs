@@ -103,10 +103,10 @@ pub fn verify(file: &Path) -> CliResult {
     report.contradiction = report.contradiction.map(|c| f.locate(c));
     if report.identical() {
         println!(
-            "{}: identical ({} events, {} crossings)",
+            "{}: identical ({}, {})",
             file.display(),
-            f.trace.events.len(),
-            f.trace.summary.total
+            count(f.trace.events.len() as u64, "event", "events"),
+            count(f.trace.summary.total, "crossing", "crossings")
         );
         return Ok(());
     }

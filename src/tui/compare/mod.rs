@@ -142,9 +142,15 @@ impl Compare {
                 side.show(p);
             }
         }
+        let last = !self.running()
+            && self
+                .sides
+                .iter()
+                .all(|s| s.augmentation_positions().len() == k);
         self.status = Some(if short.is_empty() {
             format!(
-                "both sides just after augmentation {k}: S has {} on each side",
+                "both sides just after augmentation {k}{}: S has {} on each side",
+                if last { ", the last" } else { "" },
                 crate::replay::count(k as u64, "edge", "edges")
             )
         } else {
