@@ -24,14 +24,19 @@ pub struct Areas {
     pub log: Rect,
     pub bar: Rect,
     pub keys: Rect,
+    /// Rows for a status line too long for the border (often none).
+    pub status: Rect,
 }
 
 pub fn areas(app: &App, area: Rect) -> Areas {
     let inner = Block::bordered().inner(area);
-    let [main, bar, keys] = Layout::vertical([
+    // A status too long for the border wraps onto rows of its own.
+    let status_rows = widgets::status::rows(app.status(), area.width);
+    let [main, bar, keys, status] = Layout::vertical([
         Constraint::Fill(1),
         Constraint::Length(2),
         Constraint::Length(1),
+        Constraint::Length(status_rows),
     ])
     .areas(inner);
     // The pseudocode's lines want a little more room than the log's.
@@ -42,7 +47,8 @@ pub fn areas(app: &App, area: Rect) -> Areas {
     };
     let [left, right] =
         Layout::horizontal([Constraint::Fill(1), Constraint::Length(right_width)]).areas(main);
-    let bottom = 9.min(left.height / 3);
+    // The Costs panel needs its rows to show every number.
+    let bottom = widgets::costs::HEIGHT.min(left.height.saturating_sub(6));
     let [world, lower] =
         Layout::vertical([Constraint::Fill(1), Constraint::Length(bottom)]).areas(left);
     let [sets, costs] =
@@ -73,6 +79,7 @@ pub fn areas(app: &App, area: Rect) -> Areas {
         log,
         bar,
         keys,
+        status,
     }
 }
 
@@ -83,16 +90,14 @@ impl Widget for &App {
             return;
         }
         let mut outer = Block::bordered()
-            .title(widgets::header::title(self))
+            .title(widgets::header::title(self, area.width))
             .title_top(widgets::header::counter(self).right_aligned());
-        if let Some(status) = self.status() {
-            outer = outer.title_bottom(Line::from(Span::styled(
-                format!(" {status} "),
-                super::style::bold(),
-            )));
+        if let Some(title) = widgets::status::title(self.status(), area.width) {
+            outer = outer.title_bottom(title);
         }
         outer.render(area, buf);
         let a = areas(self, area);
+        widgets::status::render(self.status().filter(|_| a.status.height > 0), a.status, buf);
         widgets::world::render(self, a.world, buf);
         if self.inspected().is_some() {
             widgets::inspect::render(self, a.sets, buf);
