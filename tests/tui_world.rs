@@ -356,3 +356,51 @@ fn snapshots_of_both_views_at_every_size() {
         }
     }
 }
+
+/// No vertex is hidden: every vertex in view shows its own glyph (the robot,
+/// a mark, or ● ○), whatever else is drawn, on every shipped scenario.
+#[test]
+fn every_vertex_in_view_shows_its_glyph() {
+    let mut names: Vec<String> = std::fs::read_dir("scenarios")
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "ron"))
+        .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    for name in names {
+        let mut app = recorded(shipped(&name), "knots-door", None);
+        let total = app.total();
+        for view in [View::Truth, View::Robot] {
+            for step in [0, 1, total / 3, total / 2, total] {
+                app.go_to_step(step);
+                let (w, h) = (120, 40);
+                let buf = draw(&app, w, h);
+                let (scene, fr) = frame_in(&app, world_area(&app, w, h));
+                let cells = usize::from(fr.area.width) * usize::from(fr.area.height);
+                let crowded = fr.mode == frame::Mode::Canvas && scene.vertices.len() * 6 > cells;
+                // Two vertices that share a cell at this zoom show one glyph.
+                let mut count = std::collections::HashMap::new();
+                for v in &scene.vertices {
+                    *count.entry(fr.cell_of(v.at)).or_insert(0) += 1;
+                }
+                for v in &scene.vertices {
+                    if crowded && matches!(v.glyph, "●" | "○" | "*") {
+                        continue;
+                    }
+                    if let Some(c) = fr.cell_of(v.at)
+                        && count[&Some(c)] == 1
+                    {
+                        assert_eq!(
+                            buf[c].symbol(),
+                            v.glyph,
+                            "{name} {view:?} step {step}: a vertex at {c:?} is hidden\n{}",
+                            render_text(&app, w, h)
+                        );
+                    }
+                }
+            }
+            app.update(Action::ToggleView);
+        }
+    }
+}

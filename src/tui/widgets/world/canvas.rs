@@ -169,6 +169,9 @@ pub fn middle(scene: &Scene, e: &Edge) -> P {
         e.bent,
         scene.unit,
     );
+    if pts.len() == 2 {
+        return lerp(pts[0], pts[1], 0.5);
+    }
     pts[pts.len() / 2]
 }
 

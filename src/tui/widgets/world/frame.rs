@@ -200,7 +200,12 @@ pub fn frame(scene: &Scene, area: Rect, view: &WorldView) -> Frame {
         (x1 - x0 + 2.0 * pad).max(1e-9),
         (y1 - y0 + 2.0 * pad).max(1e-9),
     );
-    let k_fit = ((w - 1.0) / wx).min(2.0 * (h - 1.0) / wy).max(1e-9);
+    // A small map is not blown up to fill the pane: a typical edge spans at
+    // most sixteen columns.
+    let k_fit = ((w - 1.0) / wx)
+        .min(2.0 * (h - 1.0) / wy)
+        .min(16.0 / scene.unit.max(1e-9))
+        .max(1e-9);
     let k = k_fit * CANVAS_ZOOM.powi(zoom as i32);
     let (sx, sy) = (k, k / 2.0);
     Frame {

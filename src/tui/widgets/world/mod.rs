@@ -121,6 +121,13 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         Mode::Grid => grid::draw(&scene, &frame, buf),
         Mode::Canvas => canvas::draw(&scene, &frame, buf),
     }
+    // The label of e first, so that no vertex is ever hidden by it.
+    if frame.mode == Mode::Canvas
+        && let Some(e) = scene.edges.iter().find(|e| e.e)
+        && let Some((x, y)) = frame.cell_of(canvas::middle(&scene, e))
+    {
+        buf[(x, y)].set_symbol("e").set_style(edge_style(e));
+    }
     // Vertices: on the canvas a crowd of plain dots would hide the lines, so
     // then only the marked ones are drawn.
     let cells = usize::from(frame.area.width) * usize::from(frame.area.height);
@@ -140,12 +147,6 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         buf[(x, y)]
             .set_symbol("R")
             .set_style(style::bold().fg(style::ROBOT));
-    }
-    if frame.mode == Mode::Canvas
-        && let Some(e) = scene.edges.iter().find(|e| e.e)
-        && let Some((x, y)) = frame.cell_of(canvas::middle(&scene, e))
-    {
-        buf[(x, y)].set_symbol("e").set_style(edge_style(e));
     }
     labels(app, &scene, &frame, crowded, buf);
 }
