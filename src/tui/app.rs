@@ -82,6 +82,9 @@ pub struct App {
     pub(crate) quit: bool,
     /// Positions just after each augmentation event.
     pub(crate) augmentations: Vec<usize>,
+    /// For each augmentation: the step it came at, and whether it was a loop
+    /// (for the timeline's marks, without a search per mark per frame).
+    pub(crate) augmentation_marks: Vec<(usize, bool)>,
     /// Positions just after each hypothesis result, augmentation or Done.
     marks: Vec<usize>,
     pub(crate) error: Option<Contradiction>,
@@ -113,6 +116,8 @@ pub struct App {
     /// For each world edge (in `World::edges` order), whether it is drawn
     /// bent because a straight line would pass through another vertex.
     bent: Vec<bool>,
+    /// The grid the world's picture lies on, worked out on first use.
+    world_grid: std::cell::OnceCell<Option<(f64, f64)>>,
 }
 
 impl App {
@@ -146,6 +151,7 @@ impl App {
             ),
             quit: false,
             augmentations: Vec::new(),
+            augmentation_marks: Vec::new(),
             marks: Vec::new(),
             error: None,
             positions,
@@ -161,6 +167,7 @@ impl App {
             screen: ratatui::layout::Rect::new(0, 0, 120, 40),
             drag: None,
             bent,
+            world_grid: std::cell::OnceCell::new(),
         }
     }
 
@@ -321,6 +328,10 @@ impl App {
         let e = &self.timeline.events()[at - 1];
         if e.is_augmentation() {
             self.augmentations.push(at);
+            self.augmentation_marks.push((
+                self.timeline.crossings_within(at),
+                matches!(e, Event::Loop { .. }),
+            ));
         }
         if e.is_augmentation()
             || matches!(
@@ -384,6 +395,15 @@ impl App {
         self.help
     }
 
+    /// The world's grid (see `widgets::world::frame::grid_units`), computed
+    /// by `find` the first time.
+    pub(crate) fn world_grid(
+        &self,
+        find: impl FnOnce() -> Option<(f64, f64)>,
+    ) -> Option<(f64, f64)> {
+        *self.world_grid.get_or_init(find)
+    }
+
     pub(crate) fn bent_edges(&self) -> &[bool] {
         &self.bent
     }
@@ -398,12 +418,16 @@ impl App {
     }
 
     /// S's drawing positions at this step (see `map_view`).
-    pub fn map_layout(&self) -> Placed {
+    pub fn map_layout(&self) -> std::rc::Rc<Placed> {
         let done = self.obs.activity().augmentations as usize;
-        if let Some(p) = self.map_view.borrow_mut().placed(&self.timeline, done) {
-            return p;
-        }
-        // Too large for the chain: breadth-first rows of the map as it is.
+        self.map_view
+            .borrow_mut()
+            .placed(&self.timeline, done, || self.map_rows())
+    }
+
+    /// Breadth-first rows of the map as it is, for a map too large for the
+    /// layout chain.
+    fn map_rows(&self) -> Placed {
         let map = self.obs.map();
         let pos = layout::layers(
             map.n(),

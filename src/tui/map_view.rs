@@ -7,6 +7,7 @@
 use crate::event::Event;
 use crate::layout::map::{MapLayout, Rotation};
 use crate::replay::Timeline;
+use std::rc::Rc;
 
 type P = (f64, f64);
 
@@ -46,15 +47,24 @@ pub struct MapView {
     /// Events of the timeline read so far.
     read: usize,
     /// `frames[i]`: the picture after i augmentations.
-    frames: Vec<Placed>,
+    frames: Vec<Rc<Placed>>,
+    /// Beyond the chain: the last picture made another way, and after how
+    /// many augmentations.
+    other: Option<(usize, Rc<Placed>)>,
     /// The map outgrew the chain.
     too_big: bool,
 }
 
 impl MapView {
     /// The picture after `augmentations` augmentations of the timeline's run.
-    /// None when the map is too large for the chain.
-    pub fn placed(&mut self, timeline: &Timeline, augmentations: usize) -> Option<Placed> {
+    /// For a map too large for the chain, `otherwise` draws it (once per
+    /// augmentation count).
+    pub fn placed(
+        &mut self,
+        timeline: &Timeline,
+        augmentations: usize,
+        otherwise: impl FnOnce() -> Placed,
+    ) -> Rc<Placed> {
         if self.frames.is_empty() {
             let degree = timeline.at(0).map().degree(0);
             self.rot = vec![vec![None; degree]];
@@ -91,10 +101,17 @@ impl MapView {
             self.read += 1;
         }
         if self.too_big {
-            return None;
+            return match &self.other {
+                Some((at, p)) if *at == augmentations => Rc::clone(p),
+                _ => {
+                    let p = Rc::new(otherwise());
+                    self.other = Some((augmentations, Rc::clone(&p)));
+                    p
+                }
+            };
         }
         let i = augmentations.min(self.frames.len() - 1);
-        Some(self.frames[i].clone())
+        Rc::clone(&self.frames[i])
     }
 
     fn push(&mut self) {
@@ -111,13 +128,13 @@ impl MapView {
             .map(|(v, doors)| (0..doors.len()).map(|d| self.layout.stub(v, d)).collect())
             .collect();
         let turn = square_up(&self.rot, &pos);
-        self.frames.push(Placed {
+        self.frames.push(Rc::new(Placed {
             pos: pos.iter().map(|&p| turn(p)).collect(),
             stubs: stubs
                 .iter()
                 .map(|s| s.iter().map(|&p| turn(p)).collect())
                 .collect(),
-        });
+        }));
     }
 }
 

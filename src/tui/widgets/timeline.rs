@@ -33,14 +33,9 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         .collect();
     // A loop augmentation (`L`) outranks a new vertex (`n`) in a shared column.
     let mut marks = vec![' '; width];
-    let timeline = app.timeline();
-    for &p in &app.augmentations {
-        let step = timeline.crossings_within(p);
+    for &(step, is_loop) in &app.augmentation_marks {
         let col = (step * (width - 1) / total).min(width - 1);
-        let glyph = match timeline.events()[p - 1] {
-            crate::event::Event::Loop { .. } => 'L',
-            _ => 'n',
-        };
+        let glyph = if is_loop { 'L' } else { 'n' };
         if marks[col] != 'L' {
             marks[col] = glyph;
         }

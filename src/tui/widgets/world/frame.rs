@@ -143,7 +143,7 @@ fn grid_fit(scene: &Scene, units: (f64, f64), area: Rect) -> Option<usize> {
 /// The frame for a scene in an area, as the view asks: fitted at zoom 0,
 /// else zoomed around the view's centre (the robot while following).
 pub fn frame(scene: &Scene, area: Rect, view: &WorldView) -> Frame {
-    let units = grid_units(scene);
+    let units = scene.grid.unwrap_or_else(|| grid_units(scene));
     let grid = units.is_some();
     let (gx, gy) = units.unwrap_or((1.0, 1.0));
     let fit = units.and_then(|u| grid_fit(scene, u, area));

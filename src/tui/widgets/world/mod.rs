@@ -155,20 +155,14 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
 /// covered. The roles (h', v_u) first, then the robot's own numbers.
 fn labels(app: &App, scene: &Scene, frame: &Frame, crowded: bool, buf: &mut Buffer) {
     let mut order: Vec<usize> = (0..scene.vertices.len())
-        .filter(|&v| scene.vertices[v].label.is_some() || scene.vertices[v].role.is_some())
+        .filter(|&v| scene.vertices[v].number.is_some() || scene.vertices[v].role.is_some())
         .collect();
     if crowded {
         order.retain(|&v| scene.vertices[v].role.is_some());
     }
-    // Shorter numbers first, then in order: v0, v1, … v10, ….
-    order.sort_by_key(|&v| {
-        let x = &scene.vertices[v];
-        (
-            x.role.is_none(),
-            x.label.as_ref().map_or(0, String::len),
-            x.label.clone(),
-        )
-    });
+    // The roles first, then the robot's numbers in order: v0 gets the best
+    // spot around its vertex, and so on.
+    order.sort_by_key(|&v| (scene.vertices[v].role.is_none(), scene.vertices[v].number));
     let area = frame.area;
     for v in order {
         let x = &scene.vertices[v];
@@ -181,12 +175,12 @@ fn labels(app: &App, scene: &Scene, frame: &Frame, crowded: bool, buf: &mut Buff
         }
         if app.world_view().labels
             && !crowded
-            && let Some(l) = &x.label
+            && let Some(n) = x.number
         {
             if !spans.is_empty() {
                 spans.push(Span::raw("="));
             }
-            spans.push(Span::styled(l.clone(), label_style(x.role)));
+            spans.push(Span::styled(format!("v{n}"), label_style(x.role)));
         }
         if spans.is_empty() {
             continue;

@@ -61,8 +61,8 @@ pub struct Vertex {
     pub at: P,
     pub glyph: &'static str,
     pub style: Style,
-    /// The map number (`v17`) when the vertex is in S.
-    pub label: Option<String>,
+    /// The map number (drawn `v17`) when the vertex is in S.
+    pub number: Option<usize>,
     /// A word the label carries before the number (`h'`, `v_u`), drawn in
     /// the mark's colour.
     pub role: Option<(&'static str, Color)>,
@@ -76,6 +76,9 @@ pub struct Scene {
     pub robot: Option<P>,
     /// A typical edge length, for the sizes of loops and bends.
     pub unit: f64,
+    /// The grid the scene lies on, when already known (the world's never
+    /// changes, so the stepper works it out once).
+    pub grid: Option<Option<(f64, f64)>>,
 }
 
 /// Numbers the edges of each bundle: parallel edges between one pair of
@@ -227,7 +230,7 @@ pub fn truth(app: &App) -> Scene {
             at: pos[v],
             glyph: if known[v] { "●" } else { "○" },
             style: if known[v] { Style::new() } else { style::dim() },
-            label: number[v].map(|s| format!("v{s}")),
+            number: number[v],
             role: None,
         })
         .collect();
@@ -257,13 +260,16 @@ pub fn truth(app: &App) -> Scene {
         mark(&mut vertices, v, "F", style::STRING);
     }
     mark(&mut vertices, body.at(), "R", style::ROBOT);
-    Scene {
+    let mut scene = Scene {
         robot: Some(pos[body.at()]),
         vertices,
         edges,
         stubs: Vec::new(),
         unit: app.unit,
-    }
+        grid: None,
+    };
+    scene.grid = Some(app.world_grid(|| super::frame::grid_units(&scene)));
+    scene
 }
 
 /// S as the robot knows it, at the positions of its own map layout: no
@@ -312,7 +318,7 @@ pub fn robot(app: &App) -> Scene {
             at: pos[v],
             glyph: "●",
             style: Style::new(),
-            label: Some(format!("v{v}")),
+            number: Some(v),
             role: None,
         })
         .collect();
@@ -348,5 +354,6 @@ pub fn robot(app: &App) -> Scene {
         stubs,
         robot,
         unit: 1.0,
+        grid: None,
     }
 }
