@@ -404,3 +404,23 @@ fn every_vertex_in_view_shows_its_glyph() {
         }
     }
 }
+
+/// The README's screenshot is the stepper as it is: the built-in world after
+/// → twelve times, at 120 × 40.
+#[test]
+fn the_readme_screenshot_is_current() {
+    let readme = std::fs::read_to_string("README.md").unwrap();
+    let start = readme
+        .find("```text\n┌ clew · default")
+        .expect("the README shows the stepper")
+        + "```text\n".len();
+    let end = start + readme[start..].find("```").unwrap();
+    let shown: Vec<&str> = readme[start..end].lines().collect();
+    let mut app = recorded(shipped("default"), "movable-epsilon", None);
+    for _ in 0..12 {
+        app.update(Action::Forward);
+    }
+    let text = render_text(&app, 120, 40);
+    let drawn: Vec<&str> = text.lines().collect();
+    assert_eq!(shown, drawn, "regenerate the README screenshot");
+}

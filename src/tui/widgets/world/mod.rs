@@ -164,6 +164,7 @@ fn labels(app: &App, scene: &Scene, frame: &Frame, crowded: bool, buf: &mut Buff
     // spot around its vertex, and so on.
     order.sort_by_key(|&v| (scene.vertices[v].role.is_none(), scene.vertices[v].number));
     let area = frame.area;
+    let mut taken = std::collections::HashSet::new();
     for v in order {
         let x = &scene.vertices[v];
         let Some((cx, cy)) = frame.cell_of(x.at) else {
@@ -200,17 +201,19 @@ fn labels(app: &App, scene: &Scene, frame: &Frame, crowded: bool, buf: &mut Buff
                 && y < i32::from(area.bottom())
                 && (x..x + len).all(|c| buf[(c as u16, y as u16)].symbol() == " ")
         };
-        // A label must also leave a gap before the next thing on its row, so
-        // that `v1` and `v12` never run together.
+        // A label must also leave a gap before the next thing on its row and
+        // after the label before it, so that `v1` and `v12` never run together.
         let gap = |x: i32, y: i32| {
             let right = x + len;
-            right >= i32::from(area.right()) || buf[(right as u16, y as u16)].symbol() == " "
+            (right >= i32::from(area.right()) || buf[(right as u16, y as u16)].symbol() == " ")
+                && !taken.contains(&(x - 1, y))
         };
         if let Some(&(dx, dy)) = spots
             .iter()
             .find(|&&(dx, dy)| free(cx + dx, cy + dy) && gap(cx + dx, cy + dy))
         {
             buf.set_line((cx + dx) as u16, (cy + dy) as u16, &line, len as u16);
+            taken.extend((0..len).map(|i| (cx + dx + i, cy + dy)));
         }
     }
 }
