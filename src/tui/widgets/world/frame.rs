@@ -92,7 +92,7 @@ pub fn grid_units(scene: &Scene) -> Option<(f64, f64)> {
     let mut seen = std::collections::HashSet::new();
     for v in &scene.vertices {
         let (x, y) = grid(v.at);
-        if !(integral(x) && integral(y)) || !seen.insert((x.round() as i64, y.round() as i64)) {
+        if !(integral(x) && integral(y) && seen.insert((x.round() as i64, y.round() as i64))) {
             return None;
         }
     }
