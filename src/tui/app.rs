@@ -404,6 +404,11 @@ impl App {
         *self.world_grid.get_or_init(find)
     }
 
+    /// Whether the world lies on a grid, once the pane has looked.
+    pub(crate) fn world_grid_known(&self) -> bool {
+        matches!(self.world_grid.get(), Some(Some(_)))
+    }
+
     pub(crate) fn bent_edges(&self) -> &[bool] {
         &self.bent
     }

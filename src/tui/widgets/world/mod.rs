@@ -49,42 +49,79 @@ pub fn scene(app: &App) -> Scene {
     }
 }
 
-fn block(app: &App, frame: Option<&Frame>) -> Block<'static> {
+/// The pane's frame: a title and a legend that fit its width, the shorter
+/// forms chosen rather than cut.
+fn block(app: &App, frame: &Frame, width: u16) -> Block<'static> {
     let view = app.world_view();
-    let zoom = match (view.zoom, frame.map(|f| f.mode)) {
-        (0, _) => String::new(),
-        (z, _) if view.follow => format!(" · zoom {z}, following R"),
-        (z, _) => format!(" · zoom {z}"),
-    };
-    let title = match app.view() {
-        View::Truth => format!("World · ground truth{zoom} (Tab: robot's map)"),
-        View::Robot => {
-            format!("World · the robot's map S, its own layout{zoom} (Tab: ground truth)")
+    let room = usize::from(width).saturating_sub(4);
+    let zoom = match view.zoom {
+        0 if frame.mode == Mode::Canvas && app.view() == View::Truth && app.world_grid_known() => {
+            " · z zooms onto the grid".to_string()
         }
+        0 => String::new(),
+        z if view.follow => format!(" · zoom {z}, following R"),
+        z => format!(" · zoom {z}"),
     };
-    let mut legend = vec![
-        Span::styled(" R", style::bold().fg(style::ROBOT)),
-        Span::raw(" robot "),
-    ];
+    let titles = match app.view() {
+        View::Truth => [
+            format!("World · ground truth{zoom} (Tab: robot's map)"),
+            format!("World · ground truth{zoom}"),
+            format!("World{zoom}"),
+            "World".to_string(),
+        ],
+        View::Robot => [
+            format!("World · the robot's map S, its own layout{zoom} (Tab: ground truth)"),
+            format!("World · the robot's map S{zoom} (Tab: truth)"),
+            format!("The robot's map S{zoom}"),
+            "The robot's map S".to_string(),
+        ],
+    };
+    let title = titles
+        .iter()
+        .find(|t| t.chars().count() + 2 <= room)
+        .unwrap_or(&titles[3])
+        .clone();
+    // Legend entries in order of need; as many as fit.
+    let mut entries: Vec<Vec<Span<'static>>> = vec![vec![
+        Span::styled("R", style::bold().fg(style::ROBOT)),
+        Span::raw(" robot"),
+    ]];
     if app.run.choice.algorithm.pebble {
-        legend.push(Span::styled("M", style::bold().fg(style::STRING)));
-        legend.push(Span::raw(" marker "));
+        entries.push(vec![
+            Span::styled("M", style::bold().fg(style::STRING)),
+            Span::raw(" marker"),
+        ]);
     } else {
-        legend.push(Span::styled("━", Style::new().fg(style::STRING)));
-        legend.push(Span::raw(" string T tie * knot "));
+        entries.push(vec![
+            Span::styled("━", Style::new().fg(style::STRING)),
+            Span::raw(" string"),
+        ]);
     }
-    legend.push(Span::raw("─ S ┄ U "));
-    if app.view() == View::Truth {
-        legend.push(Span::styled("·", style::dim()));
-        legend.push(Span::raw(" unseen "));
-    }
-    legend.extend([
+    entries.push(vec![Span::raw("─ S ┄ U")]);
+    entries.push(vec![
         Span::styled("e", style::bold().fg(style::EDGE_E)),
         Span::raw(" "),
         Span::styled("h'", style::bold().fg(style::TEST)),
         Span::styled(" ═", Style::new().fg(style::TEST)),
-        Span::raw(" test "),
+        Span::raw(" test"),
     ]);
+    if app.view() == View::Truth {
+        entries.push(vec![Span::styled("·", style::dim()), Span::raw(" unseen")]);
+    }
+    if !app.run.choice.algorithm.pebble {
+        entries.push(vec![Span::raw("T tie * knot")]);
+    }
+    let mut legend = vec![Span::raw(" ")];
+    let mut used = 1;
+    for entry in entries {
+        let len: usize = entry.iter().map(|s| s.width()).sum::<usize>() + 1;
+        if used + len > room {
+            break;
+        }
+        used += len;
+        legend.extend(entry);
+        legend.push(Span::raw(" "));
+    }
     super::panel_owned(title).title_bottom(Line::from(legend))
 }
 
@@ -116,7 +153,7 @@ pub fn vertex_at(app: &App, area: Rect, col: u16, row: u16) -> Option<usize> {
 
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let (scene, frame) = frame_in(app, area);
-    block(app, Some(&frame)).render(area, buf);
+    block(app, &frame, area.width).render(area, buf);
     match frame.mode {
         Mode::Grid => grid::draw(&scene, &frame, buf),
         Mode::Canvas => canvas::draw(&scene, &frame, buf),
