@@ -84,8 +84,11 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         items.extend(intents);
         items.push(bound);
         for item in &items {
+            let tight = format!("{} {}", item.label, item.value);
             if width >= column {
                 lines.push(Line::from(cell(item, label_w, value_w).to_vec()));
+            } else if tight.chars().count() <= width {
+                lines.push(Line::styled(tight, item.style));
             } else {
                 // Too narrow for the column: the number on a line of its own
                 // rather than cut.

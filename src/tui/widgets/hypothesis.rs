@@ -14,7 +14,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let width = usize::from(area.width.saturating_sub(2));
     let mut lines = Vec::new();
     let e_style = style::bold().fg(style::EDGE_E);
-    lines.push(match act.e {
+    let e_line = match act.e {
         Some(e) => Line::from(vec![
             Span::raw("e  = "),
             Span::styled(e.to_string(), e_style),
@@ -26,27 +26,34 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         ]),
         None if act.done => Line::from("e  —  U is empty: the map is complete"),
         None => Line::styled("e  —  none under exploration", style::dim()),
-    });
+    };
+    fit(&mut lines, e_line, width);
     let t_style = style::bold().fg(style::TEST);
     match &act.hypothesis {
         Some(h) => {
             let algorithm = app.run.choice.name();
             let words = crate::replay::reading::words(algorithm, h);
             let [head, label, question] = words.claim;
-            lines.push(Line::from(vec![
+            let claim = Line::from(vec![
                 Span::raw(head),
                 Span::styled(label, t_style),
                 Span::raw(question),
-            ]));
+            ]);
+            fit(&mut lines, claim, width);
             let mut doors = words.path;
-            let shown = words.crossings.min(16);
-            let room = width.saturating_sub(shown + 12);
-            if doors.chars().count() > room {
-                doors = doors
-                    .chars()
-                    .take(room.saturating_sub(1))
-                    .collect::<String>()
-                    + "…";
+            let tally = format!(" {} of {}", words.walked, words.crossings);
+            // The boxes go first when room is short, then the path's tail
+            // (the log has the whole walk).
+            let mut shown = words.crossings.min(16);
+            let len = |doors: &str, shown: usize| {
+                doors.chars().count() + 2 + shown + tally.chars().count()
+            };
+            if len(&doors, shown) > width {
+                shown = 0;
+            }
+            if len(&doors, shown) > width {
+                let room = width.saturating_sub(len("", 0) + 1);
+                doors = doors.chars().take(room).collect::<String>() + "…";
             }
             let boxes: String = (0..shown)
                 .map(|i| if i < words.walked { '■' } else { '□' })
@@ -55,7 +62,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
                 Span::raw(doors),
                 Span::raw("  "),
                 Span::styled(boxes, Style::new().fg(style::TEST)),
-                Span::raw(format!(" {} of {}", words.walked, words.crossings)),
+                Span::raw(tally),
             ]));
             let st = if h.outcome.is_some() {
                 style::bold()
@@ -112,6 +119,17 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         block = block.title_bottom(Line::styled(format!(" {c} "), style::dim()));
     }
     Paragraph::new(lines).block(block).render(area, buf);
+}
+
+/// Pushes `line` as it is when it fits in `width` cells, else wrapped (in
+/// the line's own style), so nothing runs past the border.
+fn fit(lines: &mut Vec<Line<'static>>, line: Line<'static>, width: usize) {
+    if line.width() <= width {
+        lines.push(line);
+        return;
+    }
+    let text: String = line.spans.iter().map(|s| s.content.as_ref()).collect();
+    wrapped(lines, &text, line.style, width);
 }
 
 /// Pushes `text` as lines of at most `width` cells, continuations indented.

@@ -17,6 +17,10 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let timeline = app.timeline();
     let mut before = timeline.at(start);
     let width = usize::from(area.width.saturating_sub(2));
+    // The step column is as wide as the run's last step, so no line is
+    // pushed past the border by a step number of more digits.
+    let digits = app.total().to_string().len().max(6);
+    let text_width = width.saturating_sub(digits + 2).max(10);
     let mut lines = Vec::with_capacity(rows);
     for i in start..end {
         let event = &timeline.events()[i];
@@ -34,14 +38,11 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         } else {
             Style::new()
         };
-        for (j, chunk) in wrap(&text, width.saturating_sub(8).max(10))
-            .into_iter()
-            .enumerate()
-        {
+        for (j, chunk) in super::wrap(&text, text_width).into_iter().enumerate() {
             let head = if j == 0 {
-                format!("{marker}{step:>6} ")
+                format!("{marker}{step:>digits$} ")
             } else {
-                " ".repeat(8)
+                " ".repeat(digits + 2)
             };
             lines.push(Line::from(Span::styled(head + &chunk, st)));
         }
@@ -67,22 +68,4 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     Paragraph::new(lines)
         .block(super::panel_fit(&titles, area.width))
         .render(area, buf);
-}
-
-/// Splits `text` at spaces into pieces of at most `width` characters.
-fn wrap(text: &str, width: usize) -> Vec<String> {
-    let mut out = vec![String::new()];
-    for word in text.split(' ') {
-        let last = out.last_mut().expect("never empty");
-        let len = last.chars().count();
-        if len > 0 && len + 1 + word.chars().count() > width {
-            out.push(word.to_string());
-        } else {
-            if len > 0 {
-                last.push(' ');
-            }
-            last.push_str(word);
-        }
-    }
-    out
 }

@@ -37,7 +37,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         };
         let indent = "  ".repeat(usize::from(row.indent));
         let room = width.saturating_sub(head.len() + indent.len()).max(8);
-        for (i, piece) in wrap(row.text, room).into_iter().enumerate() {
+        for (i, piece) in super::wrap(row.text, room).into_iter().enumerate() {
             let head = if i == 0 {
                 head.clone()
             } else {
@@ -84,22 +84,4 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         block = block.title_bottom(Line::styled(which, style::bold()));
     }
     Paragraph::new(lines).block(block).render(area, buf);
-}
-
-/// Splits `text` at spaces into pieces of at most `width` characters.
-fn wrap(text: &str, width: usize) -> Vec<String> {
-    let mut out = vec![String::new()];
-    for word in text.split(' ') {
-        let last = out.last_mut().expect("never empty");
-        let len = last.chars().count();
-        if len > 0 && len + 1 + word.chars().count() > width {
-            out.push(word.to_string());
-        } else {
-            if len > 0 {
-                last.push(' ');
-            }
-            last.push_str(word);
-        }
-    }
-    out
 }
