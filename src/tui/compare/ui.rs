@@ -22,17 +22,28 @@ impl Widget for &Compare {
         } else {
             "‖ paused"
         };
+        let speed = format!(" {state} {}/s ", self.speed());
+        // The longest title that leaves the play state its room.
+        let room = usize::from(area.width).saturating_sub(speed.chars().count() + 17);
+        let (name, la, lb) = (
+            &a.run.scenario.spec.name,
+            a.run.choice.label(),
+            b.run.choice.label(),
+        );
+        let title = [
+            format!("· {name} · A {la} vs B {lb} "),
+            format!("· A {la} vs B {lb} "),
+            format!("· {name} "),
+        ]
+        .into_iter()
+        .find(|t| t.chars().count() <= room)
+        .unwrap_or_default();
         let mut outer = Block::bordered()
             .title(Line::from(vec![
                 Span::styled(" clew compare ", style::bold()),
-                Span::raw(format!(
-                    "· {} · A {} vs B {} ",
-                    a.run.scenario.spec.name,
-                    a.run.choice.label(),
-                    b.run.choice.label()
-                )),
+                Span::raw(title),
             ]))
-            .title_top(Line::raw(format!(" {state} {}/s ", self.speed())).right_aligned());
+            .title_top(Line::raw(speed).right_aligned());
         // A status too long for the border wraps onto rows of its own.
         let status_rows = widgets::status::rows(self.status(), area.width);
         if let Some(title) = widgets::status::title(self.status(), area.width) {
