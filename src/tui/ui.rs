@@ -20,7 +20,7 @@ impl Widget for &App {
         let mut outer = Block::bordered()
             .title(widgets::header::title(self, area.width))
             .title_top(widgets::header::counter(self).right_aligned());
-        // polish: a status too long for the border wraps onto rows of its own.
+        // A status too long for the border wraps onto rows of its own.
         let status_rows = widgets::status::rows(self.status(), area.width);
         if let Some(title) = widgets::status::title(self.status(), area.width) {
             outer = outer.title_bottom(title);
@@ -44,7 +44,7 @@ impl Widget for &App {
         };
         let [left, right] =
             Layout::horizontal([Constraint::Fill(1), Constraint::Length(right_width)]).areas(main);
-        // polish: the Costs panel needs its rows to show every number.
+        // The Costs panel needs its rows to show every number.
         let bottom = widgets::costs::HEIGHT.min(left.height.saturating_sub(6));
         let [world, lower] =
             Layout::vertical([Constraint::Fill(1), Constraint::Length(bottom)]).areas(left);
