@@ -272,3 +272,39 @@ fn the_save_message_names_both_files_whole() {
         assert!(flat.contains(&status.replace(' ', "")), "{w}×{h}\n{screen}");
     }
 }
+
+/// At every usual size, with and without the pseudocode, no title or
+/// border note of the compare screen runs into its corner (the world panes'
+/// own title and legend are `world.rs`'s, left out here).
+#[test]
+fn nothing_runs_into_a_corner_at_any_size() {
+    let mut c = compare("fixed-epsilon", "movable-epsilon");
+    for keys in [&[][..], &[KeyCode::Char('}'); 7][..], &[KeyCode::End][..]] {
+        press(&mut c, keys);
+        // p twice: first the worlds, then the listings, back to the worlds.
+        for _ in 0..2 {
+            press(&mut c, &[KeyCode::Char('p')]);
+            for (w, h) in [(80, 24), (100, 30), (120, 40), (160, 50), (200, 60)] {
+                let screen = render_text(&c, w, h);
+                for line in screen.lines() {
+                    let chars: Vec<char> = line.chars().collect();
+                    for (open, close) in [('┌', '┐'), ('└', '┘')] {
+                        let mut x = 0;
+                        while let Some(s) = (x..chars.len()).find(|&i| chars[i] == open) {
+                            let Some(e) = (s + 1..chars.len()).find(|&i| chars[i] == close) else {
+                                break;
+                            };
+                            let seg: String = chars[s..=e].iter().collect();
+                            let world = seg.starts_with("┌ World") || seg.starts_with("└ R robot");
+                            assert!(
+                                world || matches!(chars[e - 1], '─' | ' '),
+                                "{w}×{h}: {seg:?}\n{screen}"
+                            );
+                            x = e + 1;
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

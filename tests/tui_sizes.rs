@@ -126,6 +126,30 @@ fn check_status(screen: &str, app: &App, what: &str) {
     }
 }
 
+/// Every panel title and bottom-border note ends before its corner: a cut
+/// one runs into it ("Pseudocode · clew's nu┐"). The world pane's own
+/// title and legend are drawn by `world.rs` and left out here.
+fn check_titles(screen: &str, what: &str) {
+    for line in screen.lines() {
+        let chars: Vec<char> = line.chars().collect();
+        for (open, close) in [('┌', '┐'), ('└', '┘')] {
+            let mut x = 0;
+            while let Some(start) = (x..chars.len()).find(|&i| chars[i] == open) {
+                let Some(end) = (start + 1..chars.len()).find(|&i| chars[i] == close) else {
+                    break;
+                };
+                let seg: String = chars[start..=end].iter().collect();
+                let world = seg.starts_with("┌ World") || seg.starts_with("└ R robot");
+                assert!(
+                    world || matches!(chars[end - 1], '─' | ' '),
+                    "{what}: cut title {seg:?}\n{screen}"
+                );
+                x = end + 1;
+            }
+        }
+    }
+}
+
 #[test]
 fn every_cost_and_status_shows_whole_at_every_size() {
     for (name, mut app, costs, bound) in shipped() {
@@ -146,6 +170,12 @@ fn every_cost_and_status_shows_whole_at_every_size() {
                     };
                     check_costs(&screen, bound, &want, &what);
                     check_status(&screen, &app, &what);
+                    check_titles(&screen, &what);
+                    let counter = format!("step {} / {} ", app.step(), app.total());
+                    assert!(
+                        screen.lines().next().unwrap().contains(&counter),
+                        "{what}: {counter:?}\n{screen}"
+                    );
                 }
             }
         }
@@ -185,12 +215,15 @@ fn every_cost_and_status_shows_whole_at_every_size() {
 /// The status check fails on a cut message: the old border title cut the
 /// stepper's event-cap message at 80 columns.
 #[test]
-fn the_status_check_sees_a_cut_message() {
+fn the_checks_see_a_cut_message_and_a_cut_title() {
     let cut = "┌ x ┐\n│ abc │\n└ the stepper stopped the run (use --max-cr ┘\n";
     assert!(
         !flat(cut).contains(&"the stepper stopped the run (use --max-crossings)".replace(' ', ""))
     );
     assert!(flat(cut).contains("thestepperstoppedtherun"));
+    let titled = "┌ Costs ──┐┌ Pseudocode · clew's nu┐\n";
+    assert!(std::panic::catch_unwind(|| check_titles(titled, "cut")).is_err());
+    check_titles("┌ Costs ──┐┌ Pseudocode ┐\n", "whole");
 }
 
 /// The stepper's longest message, its event cap, at the smallest size.
