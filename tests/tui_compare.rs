@@ -182,33 +182,44 @@ fn p_shows_both_listings_and_s_saves_both_runs() {
     }
 }
 
-/// Past the last augmentation `}` stays put and says so, rather than naming
-/// an augmentation the world has no edge for.
+/// Past the last augmentation `}` aligns both sides on the last one and
+/// says so, rather than naming an augmentation the world has no edge for;
+/// pressed again it stays put.
 #[test]
 fn next_augmentation_past_the_last_stays_and_says_so() {
     let mut c = compare("fixed-epsilon", "movable-epsilon");
     let m = c.side(0).observer().world().m() as u64;
+    // A still short of its last augmentation, B at its end.
+    let a_steps = c.side(0).total();
+    let b_steps = c.side(1).total();
+    assert!(a_steps > b_steps + 10, "{a_steps} {b_steps}");
+    let k = b_steps + 1;
     press(&mut c, &[KeyCode::Char('g')]);
-    press(
-        &mut c,
-        &[
-            KeyCode::Char('6'),
-            KeyCode::Char('0'),
-            KeyCode::Char('0'),
-            KeyCode::Char('0'),
-        ],
-    );
+    for d in k.to_string().chars() {
+        press(&mut c, &[KeyCode::Char(d)]);
+    }
     press(&mut c, &[KeyCode::Enter]);
-    let at = [c.side(0).position(), c.side(1).position()];
+    assert!(augmentations(c.side(0)) < m);
     press(&mut c, &[KeyCode::Char('}')]);
     let status = c.status().unwrap().to_string();
-    assert_eq!([c.side(0).position(), c.side(1).position()], at, "{status}");
     assert!(
         !status.contains(&format!("augmentation {}", m + 1)),
         "{status}"
     );
     assert!(
-        status.contains(&format!("no augmentation after {m}")),
+        status.contains(&format!("augmentation {m} is the last")),
+        "{status}"
+    );
+    assert!(status.contains("A goes just after it, B stays"), "{status}");
+    assert_eq!(augmentations(c.side(0)), m);
+    assert!(c.side(0).observer().last_event().unwrap().is_augmentation());
+    assert_eq!(c.side(1).step(), b_steps);
+    let at = [c.side(0).position(), c.side(1).position()];
+    press(&mut c, &[KeyCode::Char('}')]);
+    let status = c.status().unwrap().to_string();
+    assert_eq!([c.side(0).position(), c.side(1).position()], at, "{status}");
+    assert!(
+        status.contains(&format!("no augmentation after {m}, the last")),
         "{status}"
     );
     for (w, h) in [(80, 24), (120, 40)] {
@@ -221,7 +232,8 @@ fn next_augmentation_past_the_last_stays_and_says_so() {
         assert!(flat.contains(&status.replace(' ', "")), "{screen}");
     }
     // One short of the last: } reaches it and says it is the last.
-    press(&mut c, &[KeyCode::Char('{'), KeyCode::Char('{')]);
+    press(&mut c, &[KeyCode::Char('{')]);
+    assert_eq!(augmentations(c.side(1)), m - 1);
     assert_eq!(augmentations(c.side(0)), m - 1);
     press(&mut c, &[KeyCode::Char('}')]);
     assert!(

@@ -44,6 +44,8 @@ pub struct Words {
     pub claim: [String; 3],
     /// "path 1 0 → in by (v0, 1)", or "path: no crossing".
     pub path: String,
+    /// The arrival part of `path` (" → in by (v0, 1)"), or nothing.
+    pub arrival: String,
     /// Crossings of the path walked, and in all.
     pub walked: usize,
     pub crossings: usize,
@@ -54,14 +56,14 @@ pub struct Words {
 pub fn words(algorithm: &str, h: &Hypothesis) -> Words {
     let (crossings, arrival) = split_path(algorithm, &h.path);
     let doors: Vec<String> = crossings.iter().map(u32::to_string).collect();
-    let mut path = if crossings.is_empty() {
-        "path: no crossing".to_string()
+    let arrival = arrival.map_or(String::new(), |a| {
+        format!(" → in by {}", Half { v: 0, door: a })
+    });
+    let path = if crossings.is_empty() {
+        format!("path: no crossing{arrival}")
     } else {
-        format!("path {}", doors.join(" "))
+        format!("path {}{arrival}", doors.join(" "))
     };
-    if let Some(a) = arrival {
-        path.push_str(&format!(" → in by {}", Half { v: 0, door: a }));
-    }
     let pebble = crate::algo::named(algorithm).is_some_and(|a| a.pebble);
     let oracle = if pebble { "marker" } else { "string" };
     let outcome = match h.outcome {
@@ -86,6 +88,7 @@ pub fn words(algorithm: &str, h: &Hypothesis) -> Words {
             format!(": v_u is v{}?", h.h.v),
         ],
         path,
+        arrival,
         walked: (h.progress as usize).min(crossings.len()),
         crossings: crossings.len(),
         outcome,

@@ -115,12 +115,37 @@ impl Compare {
             ""
         };
         if !have.contains(&true) {
-            // Nothing to move to: saying "after augmentation k" here would
-            // name one that does not exist.
-            self.status = Some(format!(
-                "no augmentation after {}{yet}: both sides stay where they are",
-                k - 1
-            ));
+            // No augmentation k: a side short of the last one both runs
+            // have catches up to it; none goes back, none claims one that
+            // does not exist.
+            let last = self
+                .sides
+                .iter()
+                .map(|s| s.augmentation_positions().len())
+                .min()
+                .unwrap_or(0);
+            let mut moved = Vec::new();
+            for (side, name) in self.sides.iter_mut().zip(["A", "B"]) {
+                if let Some(p) = Self::after(side, last).filter(|&p| p > side.position()) {
+                    side.show(p);
+                    moved.push(name);
+                }
+            }
+            self.status = Some(if let [name] = moved[..] {
+                let other = if name == "A" { "B" } else { "A" };
+                format!(
+                    "augmentation {last} is the last{yet}: {name} goes just after it, {other} stays past it"
+                )
+            } else if !moved.is_empty() {
+                format!(
+                    "both sides just after augmentation {last}, the last{yet}: S has {} on each side",
+                    crate::replay::count(last as u64, "edge", "edges")
+                )
+            } else {
+                format!(
+                    "no augmentation after {last}, the last{yet}: both sides stay where they are"
+                )
+            });
             return;
         }
         let mut short = Vec::new();

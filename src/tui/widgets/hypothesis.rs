@@ -52,8 +52,11 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
                 shown = 0;
             }
             if len(&doors, shown) > width {
-                let room = width.saturating_sub(len("", 0) + 1);
-                doors = doors.chars().take(room).collect::<String>() + "…";
+                // Doors give way; where the walk should come in stays.
+                let keep = doors.chars().count() - words.arrival.chars().count();
+                let room = width.saturating_sub(len(&words.arrival, 0) + 1);
+                doors =
+                    doors.chars().take(room.min(keep)).collect::<String>() + "…" + &words.arrival;
             }
             let boxes: String = (0..shown)
                 .map(|i| if i < words.walked { '■' } else { '□' })
