@@ -3,6 +3,7 @@
 use super::{CliResult, Failure};
 use clap::Subcommand;
 use clew::exchange::Exchange;
+use clew::replay::count;
 use clew::scenario::{self, Scenario, Spec, WorldSpec};
 use std::path::{Path, PathBuf};
 
@@ -219,9 +220,9 @@ fn summary(s: &Scenario) -> String {
     let _ = writeln!(out, "form:        {}", form(&s.spec));
     let _ = writeln!(
         out,
-        "size:        n = {} vertices, m = {} edges",
-        w.n(),
-        w.m()
+        "size:        n = {}, m = {}",
+        count(w.n() as u64, "vertex", "vertices"),
+        count(w.m() as u64, "edge", "edges")
     );
     let mut histogram = std::collections::BTreeMap::new();
     for v in 0..w.n() {
@@ -243,7 +244,8 @@ fn summary(s: &Scenario) -> String {
     let _ = writeln!(out, "self-loops:  {loops}");
     let _ = writeln!(
         out,
-        "parallel:    {parallel} edges beside another edge with the same ends"
+        "parallel:    {} beside another edge with the same ends",
+        count(parallel as u64, "edge", "edges")
     );
     let genus = w.genus();
     let _ = writeln!(
@@ -263,8 +265,8 @@ fn summary(s: &Scenario) -> String {
     );
     let _ = writeln!(
         out,
-        "farthest:    {} crossings from the start",
-        w.eccentricity_of_start()
+        "farthest:    {} from the start",
+        count(w.eccentricity_of_start() as u64, "crossing", "crossings")
     );
     out
 }
