@@ -19,7 +19,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     // The bar's width must not depend on the current step or speed, or every
     // mark would jump when the step number gains a digit: room is kept for
     // the widest label the run can show.
-    let widest = label_width(app.total(), more);
+    let widest = label_width(app.total());
     let info = format!("{info:<widest$}");
     let width = usize::from(area.width).saturating_sub(widest + 2).max(10);
     let total = app.total().max(1);
@@ -67,11 +67,12 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
 const LEGEND: &str = "L = loop · n = new vertex";
 
 /// The widest label a run of `total` crossings shows: the step at its most
-/// digits, the widest play state and speed.
-fn label_width(total: usize, more: &str) -> usize {
+/// digits, the "…" of a live run (kept when it ends, so nothing shifts),
+/// the widest play state and speed.
+fn label_width(total: usize) -> usize {
     let digits = total.to_string().len();
     let fastest = crate::tui::app::SPEEDS.last().copied().unwrap_or(1);
     let state = format!("▶ playing {fastest}/s").chars().count();
-    let label = 6 + digits + 3 + digits + more.chars().count() + 3 + state;
+    let label = 6 + digits + 3 + digits + 1 + 3 + state;
     label.max(LEGEND.chars().count() + 1)
 }
