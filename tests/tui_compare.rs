@@ -182,33 +182,44 @@ fn p_shows_both_listings_and_s_saves_both_runs() {
     }
 }
 
-/// Past the last augmentation `}` stays put and says so, rather than naming
-/// an augmentation the world has no edge for.
+/// Past the last augmentation `}` aligns both sides on the last one and
+/// says so, rather than naming an augmentation the world has no edge for;
+/// pressed again it stays put.
 #[test]
 fn next_augmentation_past_the_last_stays_and_says_so() {
     let mut c = compare("fixed-epsilon", "movable-epsilon");
     let m = c.side(0).observer().world().m() as u64;
+    // A still short of its last augmentation, B at its end.
+    let a_steps = c.side(0).total();
+    let b_steps = c.side(1).total();
+    assert!(a_steps > b_steps + 10, "{a_steps} {b_steps}");
+    let k = b_steps + 1;
     press(&mut c, &[KeyCode::Char('g')]);
-    press(
-        &mut c,
-        &[
-            KeyCode::Char('6'),
-            KeyCode::Char('0'),
-            KeyCode::Char('0'),
-            KeyCode::Char('0'),
-        ],
-    );
+    for d in k.to_string().chars() {
+        press(&mut c, &[KeyCode::Char(d)]);
+    }
     press(&mut c, &[KeyCode::Enter]);
-    let at = [c.side(0).position(), c.side(1).position()];
+    assert!(augmentations(c.side(0)) < m);
     press(&mut c, &[KeyCode::Char('}')]);
     let status = c.status().unwrap().to_string();
-    assert_eq!([c.side(0).position(), c.side(1).position()], at, "{status}");
     assert!(
         !status.contains(&format!("augmentation {}", m + 1)),
         "{status}"
     );
     assert!(
-        status.contains(&format!("no augmentation after {m}")),
+        status.contains(&format!("augmentation {m} is the last")),
+        "{status}"
+    );
+    assert!(status.contains("A goes just after it, B stays"), "{status}");
+    assert_eq!(augmentations(c.side(0)), m);
+    assert!(c.side(0).observer().last_event().unwrap().is_augmentation());
+    assert_eq!(c.side(1).step(), b_steps);
+    let at = [c.side(0).position(), c.side(1).position()];
+    press(&mut c, &[KeyCode::Char('}')]);
+    let status = c.status().unwrap().to_string();
+    assert_eq!([c.side(0).position(), c.side(1).position()], at, "{status}");
+    assert!(
+        status.contains(&format!("no augmentation after {m}, the last")),
         "{status}"
     );
     for (w, h) in [(80, 24), (120, 40)] {
@@ -221,7 +232,8 @@ fn next_augmentation_past_the_last_stays_and_says_so() {
         assert!(flat.contains(&status.replace(' ', "")), "{screen}");
     }
     // One short of the last: } reaches it and says it is the last.
-    press(&mut c, &[KeyCode::Char('{'), KeyCode::Char('{')]);
+    press(&mut c, &[KeyCode::Char('{')]);
+    assert_eq!(augmentations(c.side(1)), m - 1);
     assert_eq!(augmentations(c.side(0)), m - 1);
     press(&mut c, &[KeyCode::Char('}')]);
     assert!(
@@ -270,5 +282,41 @@ fn the_save_message_names_both_files_whole() {
             .collect::<String>()
             .replace(' ', "");
         assert!(flat.contains(&status.replace(' ', "")), "{w}×{h}\n{screen}");
+    }
+}
+
+/// At every usual size, with and without the pseudocode, no title or
+/// border note of the compare screen runs into its corner (the world panes'
+/// own title and legend are `world.rs`'s, left out here).
+#[test]
+fn nothing_runs_into_a_corner_at_any_size() {
+    let mut c = compare("fixed-epsilon", "movable-epsilon");
+    for keys in [&[][..], &[KeyCode::Char('}'); 7][..], &[KeyCode::End][..]] {
+        press(&mut c, keys);
+        // p twice: first the worlds, then the listings, back to the worlds.
+        for _ in 0..2 {
+            press(&mut c, &[KeyCode::Char('p')]);
+            for (w, h) in [(80, 24), (100, 30), (120, 40), (160, 50), (200, 60)] {
+                let screen = render_text(&c, w, h);
+                for line in screen.lines() {
+                    let chars: Vec<char> = line.chars().collect();
+                    for (open, close) in [('┌', '┐'), ('└', '┘')] {
+                        let mut x = 0;
+                        while let Some(s) = (x..chars.len()).find(|&i| chars[i] == open) {
+                            let Some(e) = (s + 1..chars.len()).find(|&i| chars[i] == close) else {
+                                break;
+                            };
+                            let seg: String = chars[s..=e].iter().collect();
+                            let world = seg.starts_with("┌ World") || seg.starts_with("└ R robot");
+                            assert!(
+                                world || matches!(chars[e - 1], '─' | ' '),
+                                "{w}×{h}: {seg:?}\n{screen}"
+                            );
+                            x = e + 1;
+                        }
+                    }
+                }
+            }
+        }
     }
 }
