@@ -18,6 +18,7 @@ pub mod replay;
 pub mod ron_text;
 pub mod run;
 pub mod scenario;
+pub mod text;
 pub mod trace;
 pub mod tui;
 pub mod world;

@@ -210,17 +210,9 @@ pub fn run(args: ExperimentArgs) -> CliResult {
         Target::Compare => vec![Which::Compare],
         Target::All => Which::ALL.to_vec(),
     };
-    // Refuse before spending minutes, not after.
-    if !args.force {
-        let names: Vec<String> = which.iter().flat_map(|w| w.outputs()).collect();
-        if let Some(p) = experiment::existing(&args.out, &names).first() {
-            return Err(Failure::input(format!(
-                "{} exists; add --force to overwrite the results in {}",
-                p.display(),
-                args.out.display()
-            )));
-        }
-    }
+    // Refuse before spending minutes, not after: every file of the set.
+    let names: Vec<String> = which.iter().flat_map(|w| w.outputs()).collect();
+    experiment::check_all(&args.out, &names, args.force).map_err(Failure::input)?;
     let jobs = match args.jobs {
         Some(0) => return Err(Failure::input("--jobs 0: use at least 1 worker thread")),
         Some(j) => j.min(256),
@@ -239,8 +231,14 @@ pub fn run(args: ExperimentArgs) -> CliResult {
     let mut last = Instant::now();
     let mut write = |r: &Report| -> Result<(), Error> {
         bars.clear();
-        let paths =
-            experiment::write_all(&args.out, &r.files, args.force).map_err(Error::Output)?;
+        let paths = experiment::write_all(&args.out, &r.files, args.force).map_err(|e| {
+            // An unusable path is bad input (exit 2), a failed write is not.
+            if e.unusable {
+                Error::Config(e.message)
+            } else {
+                Error::Output(e.message)
+            }
+        })?;
         let runs = r.rows.len();
         eprintln!(
             "{}: {} in {:.2} s with {jobs} thread{}",
@@ -254,7 +252,7 @@ pub fn run(args: ExperimentArgs) -> CliResult {
             if jobs == 1 { "" } else { "s" },
         );
         last = Instant::now();
-        let shown: Vec<String> = paths.iter().map(|p| p.display().to_string()).collect();
+        let shown: Vec<String> = paths.iter().map(|p| clew::text::path(p)).collect();
         println!("{}: {}", r.which.name(), shown.join(" "));
         for note in &r.notes {
             println!("  note: {note}");

@@ -96,7 +96,7 @@ pub fn run(args: ExportArgs) -> CliResult {
         };
         let mut app = App::replay(run, timeline, file.trace);
         let text = clew::tui::cast::cast(&mut app, &positions, args.width, args.height, &title);
-        clew::fsio::write_atomic(path, text.as_bytes(), args.force).map_err(Failure::input)?;
+        clew::fsio::write_atomic(path, text.as_bytes(), args.force).map_err(Failure::write)?;
         println!(
             "wrote {} ({} frames, {}×{}) in {:.0?}; play it with `asciinema play {}`",
             path.display(),
@@ -158,7 +158,7 @@ fn svg(
             positions: &positions,
             unit,
         });
-        clew::fsio::write_atomic(name, text.as_bytes(), force).map_err(Failure::input)?;
+        clew::fsio::write_atomic(name, text.as_bytes(), force).map_err(Failure::write)?;
     }
     Ok(())
 }

@@ -5,6 +5,7 @@ mod compare;
 mod distinguish;
 mod experiment;
 mod export;
+pub mod out;
 mod run;
 mod scenario;
 mod step;
@@ -12,7 +13,8 @@ mod trace;
 
 use clap::{Parser, Subcommand};
 
-/// A command's failure: exit code 2 for bad input or usage, 1 otherwise.
+/// A command's failure: exit code 2 for bad input or usage (an unusable
+/// output path included), 1 for a failed run or write (README, Exit codes).
 #[derive(Debug)]
 pub struct Failure {
     pub code: u8,
@@ -33,6 +35,17 @@ impl Failure {
         Failure {
             code: 1,
             message: message.to_string(),
+        }
+    }
+}
+
+impl Failure {
+    /// A failed file write: exit 2 when the path was unusable, 1 when the
+    /// write itself failed.
+    pub fn write(e: clew::fsio::WriteError) -> Failure {
+        Failure {
+            code: if e.unusable { 2 } else { 1 },
+            message: e.message,
         }
     }
 }

@@ -49,6 +49,7 @@ const LONG_RUN: u64 = 2_000_000_000;
 pub fn run(args: RunArgs) -> CliResult {
     let choice = Choice::new(&args.algo, args.length).map_err(Failure::input)?;
     let scenario = clew::scenario::load(&args.scenario).map_err(Failure::input)?;
+    // Before the run, so that an unusable path fails at once, not after it.
     for out in args.map_out.iter().chain(&args.trace_out) {
         check_writable(out, args.force)?;
     }
@@ -77,7 +78,7 @@ pub fn run(args: RunArgs) -> CliResult {
             events,
             &outcome,
         );
-        clew::trace::save(out, &trace, args.force).map_err(Failure::failed)?;
+        clew::trace::save_checked(out, &trace, args.force).map_err(Failure::write)?;
     }
     if args.json {
         println!("{}", json(&scenario.spec.name, &choice, &outcome));
@@ -205,7 +206,7 @@ fn check_writable(path: &Path, force: bool) -> CliResult {
 }
 
 fn write_atomic(path: &Path, text: &str, force: bool) -> CliResult {
-    clew::fsio::write_atomic(path, text.as_bytes(), force).map_err(Failure::failed)
+    clew::fsio::write_atomic(path, text.as_bytes(), force).map_err(Failure::write)
 }
 
 #[cfg(test)]

@@ -165,18 +165,52 @@ fn load(file: &Path) -> Result<Scenario, Failure> {
 fn emit(text: &str, out: Option<&Path>, force: bool) -> CliResult {
     match out {
         Some(path) => {
-            clew::fsio::write_atomic(path, text.as_bytes(), force).map_err(Failure::input)
+            clew::fsio::write_atomic(path, text.as_bytes(), force).map_err(Failure::write)
         }
         None => {
-            use std::io::Write;
-            let mut stdout = std::io::stdout().lock();
-            // A closed pipe (`| head`) is not an error worth a message.
-            let _ = stdout
-                .write_all(text.as_bytes())
-                .and_then(|()| stdout.flush());
+            super::out::data(text.as_bytes());
             Ok(())
         }
     }
+}
+
+/// The name prefix of imported scenarios, which becomes part of file names:
+/// one path component, never empty, nothing a terminal obeys. A name given
+/// with --name is refused if it is not one; a file's stem is made one.
+fn import_prefix(name: Option<String>, file: &Path) -> Result<String, Failure> {
+    let bad = |c: char| matches!(c, '/' | '\\' | '\0') || c.is_control();
+    if let Some(name) = name {
+        let why = if name.is_empty() {
+            Some("is empty")
+        } else if name.contains(bad) {
+            Some("holds a path separator or a control character")
+        } else if name.starts_with('.') {
+            Some("starts with `.` (a hidden file, or a way out of --out)")
+        } else {
+            None
+        };
+        return match why {
+            Some(why) => Err(Failure::input(format!(
+                "--name `{}` {why}: it names files DIR/NAME-0001.ron, so give a plain word such as planar5",
+                clew::text::echo(&name)
+            ))),
+            None => Ok(name),
+        };
+    }
+    let stem = file
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let clean: String = stem
+        .trim_start_matches('.')
+        .chars()
+        .map(|c| if bad(c) { '_' } else { c })
+        .collect();
+    Ok(if clean.is_empty() {
+        "graph".into()
+    } else {
+        clean
+    })
 }
 
 fn check(files: &[PathBuf]) -> CliResult {
@@ -349,26 +383,17 @@ fn gen_spec(form: GenForm, name: Option<String>) -> Spec {
 }
 
 fn import(file: &Path, dir: &Path, name: Option<String>, force: bool) -> CliResult {
-    let origin = file.display().to_string();
+    let origin = clew::text::path(file);
     const MAX_BYTES: u64 = 256 << 20;
-    let size = std::fs::metadata(file).map_or(0, |m| m.len());
-    if size > MAX_BYTES {
-        return Err(Failure::input(format!(
-            "{origin}: the file is {size} bytes; split it (at most {MAX_BYTES} bytes per import)"
-        )));
-    }
-    let bytes = std::fs::read(file)
-        .map_err(|e| Failure::input(format!("{origin}: cannot read the file: {e}")))?;
+    let bytes = clew::fsio::read_limited(file, MAX_BYTES)
+        .map_err(|e| Failure::input(format!("{origin}: {e} (split it)")))?;
     let graphs = scenario::planar_code::parse(&bytes, &origin).map_err(Failure::input)?;
     if graphs.is_empty() {
         return Err(Failure::input(format!(
             "{origin}: the file holds no graphs, only the header"
         )));
     }
-    let prefix = name.unwrap_or_else(|| {
-        file.file_stem()
-            .map_or("graph".into(), |s| s.to_string_lossy().into_owned())
-    });
+    let prefix = import_prefix(name, file)?;
     let width = graphs.len().to_string().len().max(4);
     let mut files = Vec::with_capacity(graphs.len());
     for (i, g) in graphs.iter().enumerate() {
@@ -385,25 +410,48 @@ fn import(file: &Path, dir: &Path, name: Option<String>, force: bool) -> CliResu
             .map_err(|e| Failure::input(format!("{origin}: graph {k}: {}", e.message)))?;
         files.push((dir.join(format!("{spec_name}.ron")), text));
     }
-    if let Some((p, _)) = files.iter().find(|(p, _)| !force && p.exists()) {
+    if let Some((p, _)) = files
+        .iter()
+        .find(|(p, _)| !force && p.symlink_metadata().is_ok())
+    {
         return Err(Failure::input(format!(
             "{}: already exists; pass --force to overwrite, or choose another --out or --name",
-            p.display()
+            clew::text::path(p)
+        )));
+    }
+    if dir.symlink_metadata().is_ok() && !dir.is_dir() {
+        return Err(Failure::input(format!(
+            "{}: is not a directory; --out takes a directory",
+            clew::text::path(dir)
         )));
     }
     std::fs::create_dir_all(dir).map_err(|e| {
         Failure::input(format!(
             "{}: cannot create the directory: {e}",
-            dir.display()
+            clew::text::path(dir)
         ))
     })?;
-    for (p, text) in &files {
-        clew::fsio::write_atomic(p, text.as_bytes(), force).map_err(Failure::input)?;
-    }
+    let set: Vec<(&Path, &[u8])> = files
+        .iter()
+        .map(|(p, text)| (p.as_path(), text.as_bytes()))
+        .collect();
+    // One sync for the whole set, not one per file: 10^5 graphs in seconds.
+    clew::fsio::write_set(&set, force, clew::fsio::Durability::Once).map_err(Failure::write)?;
+    let (first, last) = (&files[0].0, &files[files.len() - 1].0);
+    let name = |p: &Path| {
+        p.file_name()
+            .map_or(String::new(), |n| n.to_string_lossy().into())
+    };
     println!(
-        "{origin}: wrote {} scenarios to {}",
-        files.len(),
-        dir.display()
+        "{origin}: wrote {} to {} ({}{})",
+        clew::replay::count(files.len() as u64, "scenario", "scenarios"),
+        clew::text::path(dir),
+        name(first),
+        if files.len() > 1 {
+            format!(" … {}", name(last))
+        } else {
+            String::new()
+        }
     );
     Ok(())
 }

@@ -24,7 +24,7 @@ pub use compare::{Compare, FIG4_PAIRS, FIG5_PAIRS, Pairing, Summary};
 pub use exec::Lattice;
 pub use fig4::{FIG4_ALGORITHMS, Fig4, PEBBLES};
 pub use fig5::Fig5;
-pub use files::{Output, existing, write_all};
+pub use files::{Output, check_all, existing, write_all};
 pub use plot::{Chart, Point, Series};
 pub use record::{HEADER, Row, lattice_spec, parse_csv, write_csv};
 pub use stats::{loglog_slope, mean_se};

@@ -192,9 +192,13 @@ fn binary_at(text: &str) -> Option<(usize, usize)> {
     Some((line, col))
 }
 
-/// Reads and parses a scenario file.
+/// The largest scenario file read. Even a world of MAX_VERTICES written out
+/// by hand is far smaller.
+pub const MAX_BYTES: u64 = 256 << 20;
+
+/// Reads and parses a scenario file (or a pipe, such as /dev/stdin).
 pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
-    let origin = path.display().to_string();
+    let origin = crate::text::path(path);
     let fail = |message: String| ScenarioError {
         origin: origin.clone(),
         at: None,
@@ -203,15 +207,7 @@ pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
     if path.is_dir() {
         return Err(fail("is a directory; give a scenario file (.ron)".into()));
     }
-    // Even a world of MAX_VERTICES written out by hand is far smaller.
-    const MAX_BYTES: u64 = 256 << 20;
-    let size = std::fs::metadata(path).map_or(0, |m| m.len());
-    if size > MAX_BYTES {
-        return Err(fail(format!(
-            "the file is {size} bytes; a scenario file may be at most {MAX_BYTES} bytes"
-        )));
-    }
-    let bytes = std::fs::read(path).map_err(|e| fail(format!("cannot read the file: {e}")))?;
+    let bytes = crate::fsio::read_limited(path, MAX_BYTES).map_err(fail)?;
     if bytes.starts_with(planar_code::HEADER_PREFIX) {
         return Err(fail(format!(
             "this is a planar_code file; convert it first with `clew scenario import {origin} --out DIR`"

@@ -230,9 +230,9 @@ impl File {
 
 /// Reads and parses a trace file (gzipped or not, whatever its name).
 pub fn read(path: &Path) -> Result<File, TraceError> {
-    let origin = path.display().to_string();
+    let origin = crate::text::path(path);
     let fail = |message: String| TraceError::new(&origin, None, message);
-    let bytes = std::fs::read(path).map_err(|e| fail(format!("cannot read the file: {e}")))?;
+    let bytes = crate::fsio::read_limited(path, MAX_TEXT).map_err(fail)?;
     let on_disk = bytes.len() as u64;
     let gzipped = bytes.starts_with(&[0x1f, 0x8b]);
     let raw = if gzipped {
@@ -288,21 +288,43 @@ pub fn load(path: &Path) -> Result<Trace, TraceError> {
 /// Writes the trace atomically; gzipped when the name ends in `.gz`. An
 /// existing file is kept unless `force`.
 pub fn save(path: &Path, trace: &Trace, force: bool) -> Result<(), TraceError> {
+    save_checked(path, trace, force).map_err(|e| {
+        let origin = crate::text::path(path);
+        let message = e
+            .message
+            .strip_prefix(&format!("{origin}: "))
+            .unwrap_or(&e.message)
+            .to_string();
+        TraceError::new(&origin, None, message)
+    })
+}
+
+/// [`save`], telling an unusable path (exit 2) from a failed write (exit 1).
+pub fn save_checked(
+    path: &Path,
+    trace: &Trace,
+    force: bool,
+) -> Result<(), crate::fsio::WriteError> {
     let text = to_string(trace);
+    // What clew writes, clew reads back: refuse a trace past the read limit.
+    if text.len() as u64 > MAX_TEXT {
+        return Err(crate::fsio::WriteError {
+            unusable: false,
+            message: format!(
+                "{}: not written: the trace text would be {} MiB, over the {} MiB clew reads back; bound the run with --max-crossings",
+                crate::text::path(path),
+                text.len() >> 20,
+                MAX_TEXT >> 20
+            ),
+        });
+    }
     let gz = path.extension().is_some_and(|e| e == "gz");
     let bytes = if gz {
         gzip(text.as_bytes())
     } else {
         text.into_bytes()
     };
-    write_atomic(path, &bytes, force).map_err(|m| {
-        let origin = path.display().to_string();
-        let message = m
-            .strip_prefix(&format!("{origin}: "))
-            .unwrap_or(&m)
-            .to_string();
-        TraceError::new(&origin, None, message)
-    })
+    write_atomic(path, &bytes, force)
 }
 
 /// Gzip with a fixed header (no time stamp), so equal traces are equal bytes.

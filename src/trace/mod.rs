@@ -13,7 +13,7 @@ mod locate;
 mod verify;
 
 pub use info::Info;
-pub use io::{File, MAX_TEXT, from_str, load, read, save, to_string, write_atomic};
+pub use io::{File, MAX_TEXT, from_str, load, read, save, save_checked, to_string, write_atomic};
 pub use locate::{field as locate_field, locate_event};
 pub use verify::{Report, Verdict, check, verify};
 
