@@ -88,5 +88,5 @@ pub fn run(args: CompareArgs) -> CliResult {
     };
     let mut compare = Compare::new(side(ca), side(cb));
     clew::tui::run_in_terminal(&mut compare)
-        .map_err(|e| Failure::failed(format!("clew compare: {e}")))
+        .map_err(|e| super::step::stepper_failed("clew compare", &e))
 }

@@ -72,10 +72,28 @@ pub(super) fn need_terminal(what: &str) -> CliResult {
     if std::io::stdout().is_terminal() && std::io::stdin().is_terminal() {
         return Ok(());
     }
+    let instead = if what == "clew replay" {
+        "to look into a trace without the stepper, use `clew trace info TRACE`, \
+         `clew trace at TRACE STEP` or `clew verify TRACE`"
+    } else {
+        "to run without the stepper, use `clew run SCENARIO --algo NAME`"
+    };
     Err(Failure::input(format!(
-        "{what} needs a terminal (stdin and stdout must be one); \
-         to run without the stepper, use `clew run SCENARIO --algo NAME` (all commands: `clew --help`)"
+        "{what} needs a terminal (stdin and stdout must be one); {instead} (all commands: `clew --help`)"
     )))
+}
+
+/// How the stepper ended, if not by q: a signal (Ctrl-C as SIGINT) exits
+/// 128 + its number, quietly, as a process it killed would; anything else is a
+/// failure of the terminal.
+pub(super) fn stepper_failed(what: &str, e: &clew::tui::term::LoopError) -> Failure {
+    match clew::tui::interrupted(e) {
+        Some(i) => Failure {
+            code: i.exit_code(),
+            message: String::new(),
+        },
+        None => Failure::failed(format!("{what}: {e}")),
+    }
 }
 
 /// `clew step`: a live run, stepped while the algorithm runs.
@@ -101,7 +119,7 @@ pub fn replay(args: ReplayArgs) -> CliResult {
     let mut app = App::replay(run, timeline, file.trace);
     app.replaying(&args.trace);
     args.save.apply(&mut app);
-    clew::tui::run_in_terminal(&mut app).map_err(|e| Failure::failed(format!("the stepper: {e}")))
+    clew::tui::run_in_terminal(&mut app).map_err(|e| stepper_failed("the stepper", &e))
 }
 
 /// `clew` with no command: the built-in scenario with the default algorithm.
@@ -137,5 +155,5 @@ fn live(
         handle,
     );
     save.apply(&mut app);
-    clew::tui::run_in_terminal(&mut app).map_err(|e| Failure::failed(format!("the stepper: {e}")))
+    clew::tui::run_in_terminal(&mut app).map_err(|e| stepper_failed("the stepper", &e))
 }

@@ -12,6 +12,7 @@ pub use crate::layout;
 pub mod map_view;
 pub mod reading;
 pub mod save;
+pub mod signals;
 pub mod style;
 pub mod term;
 pub mod ui;
@@ -21,7 +22,7 @@ mod world_input;
 
 pub use action::Action;
 pub use app::{App, Run, View};
-pub use term::{Screen, run_in_terminal, run_loop};
+pub use term::{Screen, interrupted, run_in_terminal, run_loop};
 pub use ui::{MIN_HEIGHT, MIN_WIDTH};
 
 /// Draws the app into a plain-text grid of `width` × `height` cells, for

@@ -7,10 +7,13 @@
 
 use super::action;
 use super::app::App;
+use super::signals::{Catch, Interrupted, SIGINT};
 use ratatui::Terminal;
 use ratatui::backend::Backend;
 use ratatui::buffer::Buffer;
-use ratatui::crossterm::event::{self, Event, KeyEvent, MouseEvent};
+use ratatui::crossterm::event::{
+    self, Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseEvent,
+};
 use ratatui::layout::Rect;
 use ratatui::widgets::Widget;
 use std::time::{Duration, Instant};
@@ -116,29 +119,59 @@ where
     Ok(())
 }
 
-/// Restores the terminal when dropped: on quit, on error and while unwinding.
+/// Restores the terminal when dropped: on quit, on error, on a signal and
+/// while unwinding. Errors are ignored: after SIGHUP there may be no terminal
+/// left to restore.
 struct Restore;
 
 impl Drop for Restore {
     fn drop(&mut self) {
         let _ = ratatui::crossterm::execute!(std::io::stdout(), event::DisableMouseCapture);
-        ratatui::restore();
+        let _ = ratatui::try_restore();
     }
 }
 
 /// Takes over the terminal (raw mode, alternate screen, a panic hook that
 /// gives it back), runs the stepper, and restores the terminal however the
-/// loop ends.
+/// loop ends. SIGTERM, SIGHUP, SIGINT and Ctrl-C end it with an
+/// [`Interrupted`] error (see [`interrupted`]).
 pub fn run_in_terminal(app: &mut impl Screen) -> Result<(), LoopError> {
+    // Caught before the terminal changes, so no moment leaves it broken.
+    let signals = Catch::new()?;
     let mut terminal = ratatui::try_init()?;
     let _restore = Restore;
     // The wheel, clicks and drags; every one of them has a key as well.
     ratatui::crossterm::execute!(std::io::stdout(), event::EnableMouseCapture)?;
+    let stop = |i: Interrupted| std::io::Error::other(i);
     run_loop(&mut terminal, app, |timeout| {
-        if event::poll(timeout)? {
-            Ok(Some(event::read()?))
-        } else {
-            Ok(None)
+        // A signal may also cut the wait short (EINTR): look again after it.
+        let ready = event::poll(timeout);
+        if let Some(i) = signals.received() {
+            return Err(stop(i));
+        }
+        match ready {
+            Ok(true) => {}
+            Ok(false) => return Ok(None),
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => return Ok(None),
+            Err(e) => return Err(e),
+        }
+        match event::read()? {
+            Event::Key(k)
+                if k.kind == KeyEventKind::Press
+                    && k.modifiers.contains(KeyModifiers::CONTROL)
+                    && k.code == KeyCode::Char('c') =>
+            {
+                Err(stop(Interrupted { signal: SIGINT }))
+            }
+            ev => Ok(Some(ev)),
         }
     })
+}
+
+/// The signal that ended [`run_in_terminal`], if that is why it failed.
+pub fn interrupted(e: &LoopError) -> Option<Interrupted> {
+    e.downcast_ref::<std::io::Error>()?
+        .get_ref()?
+        .downcast_ref::<Interrupted>()
+        .copied()
 }
