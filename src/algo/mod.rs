@@ -245,7 +245,8 @@ impl Choice {
         let algorithm = named(name).ok_or_else(|| {
             let names: Vec<_> = ALGORITHMS.iter().map(|a| a.name).collect();
             format!(
-                "unknown algorithm `{name}`; choose one of: {}",
+                "unknown algorithm `{}`; choose one of: {}",
+                crate::text::echo(name),
                 names.join(", ")
             )
         })?;

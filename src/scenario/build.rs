@@ -46,12 +46,8 @@ pub(super) fn build(spec: &Spec) -> Result<Scenario, BuildError> {
             edges,
             rotation,
         } => {
-            if let Some(vertex) = positions
-                .iter()
-                .flatten()
-                .position(|(x, y)| !x.is_finite() || !y.is_finite())
-            {
-                return Err(BuildError::NonFinite { vertex });
+            if let Some(p) = positions {
+                world::check_positions(p)?;
             }
             let rotation = match (positions, rotation) {
                 (_, Some(r)) => {
@@ -127,6 +123,7 @@ pub(super) fn field_of(e: &BuildError, spec: &Spec) -> Field {
         | B::RotationMissingEdge { .. } => "rotation",
         B::PositionCount { .. }
         | B::NonFinite { .. }
+        | B::FarOut { .. }
         | B::Ambiguous { .. }
         | B::NoDirection { .. }
         | B::SelfLoopNeedsRotation { .. } => "positions",

@@ -8,11 +8,13 @@ pub(super) fn explain(code: &Error, (before, rest): (&str, &str)) -> String {
     let negative = before.trim_end().ends_with('-') || rest.trim_start().starts_with('-');
     let fraction = rest.starts_with(['.', 'e', 'E']);
     let forms = "Cycle(n: ...), Lattice(rows: ..., cols: ...), Torus(rows: ..., cols: ...) or Embedded(edges: [...], ...)";
+    let echo = |s: &str| crate::text::echo(s);
     match code {
         Error::NoSuchStructField {
             expected, found, ..
         } => format!(
-            "unknown field `{found}`; the fields here are {}",
+            "unknown field `{}`; the fields here are {}",
+            echo(found),
             list(expected)
         ),
         Error::MissingStructField { field, outer } => format!(
@@ -26,19 +28,20 @@ pub(super) fn explain(code: &Error, (before, rest): (&str, &str)) -> String {
             format!("field `{field}` is given twice; keep one")
         }
         Error::NoSuchEnumVariant { found, .. } => {
-            format!("unknown world form `{found}`; use {forms}")
+            format!("unknown world form `{}`; use {forms}", echo(found))
         }
         Error::ExpectedNamedStructLike(name) => format!(
             "expected `{name}(...)` here; scenario files are RON, e.g. `Scenario(name: \"ring\", world: Cycle(n: 6))`"
         ),
         Error::ExpectedDifferentStructName { found, .. } => {
-            format!("expected `Scenario(...)`, found `{found}(...)`")
+            format!("expected `Scenario(...)`, found `{}(...)`", echo(found))
         }
         Error::InvalidValueForType { expected, found } if found.contains('-') => format!(
-            "expected {expected}, found {found}: indices and sizes must be whole numbers >= 0"
+            "expected {expected}, found {}: indices and sizes must be whole numbers >= 0",
+            echo(found)
         ),
         Error::InvalidValueForType { expected, found } => {
-            format!("expected {expected}, found {found}")
+            format!("expected {expected}, found {}", echo(found))
         }
         Error::IntegerOutOfBounds | Error::ExpectedInteger if negative => {
             "negative number: indices and sizes must be whole numbers >= 0".into()
@@ -64,7 +67,8 @@ pub(super) fn explain(code: &Error, (before, rest): (&str, &str)) -> String {
         }
         Error::ExceededRecursionLimit => "nested too deeply; this is not a scenario".into(),
         other => {
-            let s = other.to_string();
+            // Some codes quote the input (an identifier, a string).
+            let s = crate::text::cut(&other.to_string(), 200).into_owned();
             // RON capitalises its messages; ours are lower case after the colon.
             let mut c = s.chars();
             match c.next() {

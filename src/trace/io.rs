@@ -71,6 +71,14 @@ pub fn from_str(text: &str, origin: &str) -> Result<Trace, TraceError> {
             "the file is empty; a trace starts with `Trace(format: 1, ...)`: record one with `clew run SCENARIO --algo NAME --trace-out FILE`".into(),
         ));
     }
+    if let Some(what) = not_a_trace(text) {
+        return Err(fail(
+            None,
+            format!(
+                "not a clew trace: {what}; give a file written by `clew run SCENARIO --algo NAME --trace-out FILE`"
+            ),
+        ));
+    }
     let options =
         ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
     let raw: Raw = match options.from_str(text) {
@@ -92,8 +100,16 @@ pub fn from_str(text: &str, origin: &str) -> Result<Trace, TraceError> {
                     )
                 }
                 ron::Error::ExpectedDifferentStructName { found, .. } => format!(
-                    "this is a `{found}`, not a clew trace; give a file written by `clew run SCENARIO --algo NAME --trace-out FILE`"
+                    "this is a `{}`, not a clew trace; give a file written by `clew run SCENARIO --algo NAME --trace-out FILE`",
+                    crate::text::echo(found)
                 ),
+                ron::Error::MissingStructField { field, .. } => format!(
+                    "the trace has no `{field}` field; the trace is damaged or was edited: re-record it"
+                ),
+                ron::Error::TrailingCharacters => {
+                    "text follows the end of the trace; remove it (or re-record the trace)"
+                        .to_string()
+                }
                 _ if at_end => {
                     "the file ends before the trace does (truncated?); re-record the trace"
                         .to_string()
@@ -102,7 +118,8 @@ pub fn from_str(text: &str, origin: &str) -> Result<Trace, TraceError> {
                     "the file ends too early (truncated?); re-record the trace".to_string()
                 }
                 code => format!(
-                    "{code}; the trace is damaged or was edited: fix it there or re-record it"
+                    "{}; the trace is damaged or was edited: fix it there or re-record it",
+                    crate::text::cut(&code.to_string(), 200)
                 ),
             };
             return Err(fail(at, message));
@@ -110,6 +127,14 @@ pub fn from_str(text: &str, origin: &str) -> Result<Trace, TraceError> {
     };
     check_format(raw.format, Some(&raw.clew), text, origin)?;
     let field = |name| locate::field(text, name);
+    if let Some(seed) = raw.seed {
+        return Err(fail(
+            field("seed"),
+            format!(
+                "`seed: Some({seed})`, but no algorithm is random and clew always writes `seed: None`; the trace was edited: put None back or re-record it"
+            ),
+        ));
+    }
     if let Err(e) = crate::algo::Choice::new(&raw.algorithm, raw.length) {
         return Err(fail(field("algorithm"), format!("{e} (in the trace)")));
     }
@@ -152,6 +177,55 @@ pub fn from_str(text: &str, origin: &str) -> Result<Trace, TraceError> {
         events,
         summary: raw.summary,
     })
+}
+
+/// What the text is, when it is plainly not a trace: the first thing after
+/// comments and `#![...]` attributes is not a `Trace(` (or an unnamed `(`).
+fn not_a_trace(text: &str) -> Option<String> {
+    let mut rest = text.trim_start_matches('\u{feff}');
+    loop {
+        rest = rest.trim_start();
+        if let Some(r) = rest.strip_prefix("//") {
+            rest = r.split_once('\n').map_or("", |(_, r)| r);
+        } else if let Some(r) = rest.strip_prefix("/*") {
+            rest = r.split_once("*/").map_or("", |(_, r)| r);
+        } else if rest.starts_with("#![") {
+            rest = rest.split_once(']').map_or("", |(_, r)| r);
+        } else {
+            break;
+        }
+    }
+    let word: String = rest
+        .chars()
+        .take_while(|c| c.is_alphanumeric() || *c == '_')
+        .collect();
+    let after = rest[word.len()..].trim_start();
+    // A named struct gets its own message from the parser (a scenario, a
+    // `Foo(...)`), and an unnamed one may be a trace.
+    let ron_struct = !word.is_empty() && after.starts_with('(');
+    if ron_struct || (word.is_empty() && rest.starts_with('(')) || rest.is_empty() {
+        return None;
+    }
+    let first_line = rest.lines().next().unwrap_or("");
+    let guess = if rest.starts_with('{')
+        || (rest.starts_with('[') && serde_json::from_str::<serde_json::Value>(text).is_ok())
+    {
+        if crate::exchange::Exchange::from_json(text).is_ok() {
+            "this is JSON in the exchange form (a world or a map, as `clew scenario export --json` or `clew run --map-out` write)".to_string()
+        } else {
+            "this is JSON".to_string()
+        }
+    } else if rest.starts_with('[') && first_line.trim_end().ends_with(']') {
+        "this looks like TOML or INI text (it begins with a `[section]`)".to_string()
+    } else if rest.starts_with('#') {
+        "this looks like Markdown or a script (it begins with `#`)".to_string()
+    } else {
+        format!(
+            "this is text that begins `{}`",
+            crate::text::echo(&crate::text::cut(first_line, 40))
+        )
+    };
+    Some(guess)
 }
 
 fn check_format(

@@ -61,6 +61,10 @@ pub enum BuildError {
     #[error("position of vertex {vertex} is not a finite number; use finite coordinates")]
     NonFinite { vertex: usize },
     #[error(
+        "position of vertex {vertex} is ({x:e}, {y:e}), beyond ±{MAX_COORD:e}, where distances overflow; scale the positions down (only their directions and ratios matter)"
+    )]
+    FarOut { vertex: usize, x: f64, y: f64 },
+    #[error(
         "vertex {vertex}: edges {a} and {b} leave in the same direction, so the clockwise order is ambiguous; give an explicit `rotation`"
     )]
     Ambiguous { vertex: usize, a: usize, b: usize },
@@ -312,11 +316,7 @@ pub fn rotation_from_positions(
 ) -> Result<Vec<Vec<usize>>, BuildError> {
     let n = positions.len();
     check_sizes(n, edges)?;
-    for (vertex, &(x, y)) in positions.iter().enumerate() {
-        if !x.is_finite() || !y.is_finite() {
-            return Err(BuildError::NonFinite { vertex });
-        }
-    }
+    check_positions(positions)?;
     let mut at: Vec<Vec<(f64, usize)>> = vec![Vec::new(); n];
     for (e, &(a, b)) in edges.iter().enumerate() {
         if a == b {
@@ -499,6 +499,24 @@ pub fn check_grid_edges(rows: usize, cols: usize, wrap: bool) -> Result<(), Buil
             got: m,
             max: MAX_VERTICES,
         });
+    }
+    Ok(())
+}
+
+/// The largest coordinate a position may have. Differences and squared
+/// lengths of coordinates up to this stay finite and exact enough, so layouts
+/// and drawings never meet an infinity or NaN.
+pub const MAX_COORD: f64 = 1e9;
+
+/// Refuses positions that are not finite or lie beyond [`MAX_COORD`].
+pub fn check_positions(positions: &[(f64, f64)]) -> Result<(), BuildError> {
+    for (vertex, &(x, y)) in positions.iter().enumerate() {
+        if !x.is_finite() || !y.is_finite() {
+            return Err(BuildError::NonFinite { vertex });
+        }
+        if x.abs() > MAX_COORD || y.abs() > MAX_COORD {
+            return Err(BuildError::FarOut { vertex, x, y });
+        }
     }
     Ok(())
 }

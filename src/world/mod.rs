@@ -8,8 +8,8 @@ mod build;
 mod shape;
 
 pub use build::{
-    BuildError, MAX_VERTICES, check_grid_edges, cycle, from_rotation, lattice,
-    rotation_from_positions, torus,
+    BuildError, MAX_COORD, MAX_VERTICES, check_grid_edges, check_positions, cycle, from_rotation,
+    lattice, rotation_from_positions, torus,
 };
 
 /// One edge end: the vertex and port at the other side of a port.

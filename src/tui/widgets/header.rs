@@ -9,7 +9,8 @@ use ratatui::text::{Line, Span};
 /// whichever leaves the counter room.
 pub fn title(app: &App, width: u16) -> Line<'static> {
     let room = usize::from(width).saturating_sub(counter(app).width() + 3);
-    let name = app.run.scenario.spec.name.as_str();
+    // Names come from files people share: shown, never obeyed by the terminal.
+    let name = crate::text::name(&app.run.scenario.spec.name).into_owned();
     let label = app.run.choice.label();
     let mut titles = vec![format!("· {name} · {label} ")];
     if let Some(file) = app.replay_file() {
@@ -18,8 +19,12 @@ pub fn title(app: &App, width: u16) -> Line<'static> {
             .map_or(file.as_os_str(), |f| f)
             .to_string_lossy()
             .into_owned();
+        let short = crate::text::name(&short).into_owned();
         titles = vec![
-            format!("· {name} · {label} · replay of {} ", file.display()),
+            format!(
+                "· {name} · {label} · replay of {} ",
+                crate::text::path(file)
+            ),
             format!("· {name} · {label} · replay of {short} "),
             format!("· {label} · replay of {short} "),
             format!("· replay of {short} "),
