@@ -121,7 +121,7 @@ pub fn parse_line(line: &str, out: &mut Vec<Event>) -> Result<(), BadToken> {
             offset,
             message: format!(
                 "`{}` is not an event token; {}",
-                shorten(tok),
+                crate::text::name(&shorten(tok)),
                 expected(tok)
             ),
         })?;
