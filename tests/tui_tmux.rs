@@ -161,7 +161,13 @@ fn without_a_terminal_step_says_so_and_exits_2() {
         assert_eq!(out.status.code(), Some(2), "{args:?}");
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(err.contains("needs a terminal"), "{err}");
-        assert!(err.contains("clew run"), "{err}");
+        // A trace is looked into, not rerun, without the stepper.
+        let hint = if args.first() == Some(&"replay") {
+            "clew trace info"
+        } else {
+            "clew run"
+        };
+        assert!(err.contains(hint), "{err}");
         assert_eq!(err.lines().count(), 1, "one line: {err}");
         assert!(out.stdout.is_empty(), "nothing drawn into the pipe");
     }
