@@ -121,19 +121,22 @@ fn a_full_disk_is_one_line_and_exit_1() {
 
 #[test]
 fn a_long_output_cut_by_head_is_not_a_panic() {
-    let out = Command::new("sh")
+    let out = Command::new("bash")
         .arg("-c")
         .arg(format!(
-            "\"{BIN}\" trace at \"{}\" 40 | head -1 >/dev/null",
+            "\"{BIN}\" trace at \"{}\" 30 | head -1 >/dev/null; echo \"${{PIPESTATUS[0]}}\"",
             golden()
         ))
         .output()
         .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
+    let code = String::from_utf8_lossy(&out.stdout);
     assert!(
         !err.contains("panick") && !err.contains("Broken pipe"),
         "{err}"
     );
+    // 0 when clew wrote everything before head closed the pipe, else 141.
+    assert!(matches!(code.trim(), "0" | "141"), "exit {code}: {err}");
 }
 
 #[test]
