@@ -11,7 +11,11 @@
 
 use super::angles::{corner_angles, door_directions, fit_positions};
 use super::faces::Faces;
+use super::mover::Mover;
 use super::plane::{self, P};
+use super::shape::Shape;
+use super::snap::snap;
+use super::tutte::tutte;
 use std::f64::consts::TAU;
 
 /// One vertex's doors in the robot's clockwise order: Some((w, j)) = this
@@ -33,35 +37,6 @@ pub struct MapLayout {
     dir: Vec<Vec<f64>>,
 }
 
-/// The map as plain edge lists: each edge between two vertices once, and
-/// around each vertex its distinct neighbours in clockwise order.
-struct Shape {
-    edges: Vec<(usize, usize)>,
-    order: Vec<Vec<usize>>,
-}
-
-impl Shape {
-    fn of(rot: &Rotation) -> Shape {
-        let mut edges = Vec::new();
-        let mut order = vec![Vec::new(); rot.len()];
-        for v in 0..rot.len() {
-            for (i, d) in rot[v].iter().enumerate() {
-                if let Some((w, j)) = *d
-                    && w != v
-                {
-                    if !order[v].contains(&w) {
-                        order[v].push(w);
-                    }
-                    if (v, i) < (w, j) && !edges.contains(&(v.min(w), v.max(w))) {
-                        edges.push((v.min(w), v.max(w)));
-                    }
-                }
-            }
-        }
-        Shape { edges, order }
-    }
-}
-
 impl MapLayout {
     pub fn new() -> MapLayout {
         MapLayout::default()
@@ -76,15 +51,32 @@ impl MapLayout {
             *self = MapLayout::new();
         }
         let faces = Faces::trace(rot);
-        let theta = corner_angles(rot, &faces);
-        let turtle = door_directions(rot, &faces, &theta);
-        let ideal = fit_positions(rot, &turtle);
         let shape = Shape::of(rot);
         let planar = super::faces::genus(rot) == 0;
-        self.pos = if !planar || plane::acceptable(&shape.edges, &shape.order, &ideal) {
+        let smooth = corner_angles(rot, &faces);
+        // Right angles first (a lattice piece as a grid), else the smooth ones.
+        let mut tries: Vec<Vec<f64>> = snap(rot, &faces, &smooth).into_iter().collect();
+        tries.push(smooth);
+        let mut chosen = None;
+        for theta in &tries {
+            let turtle = door_directions(rot, &faces, theta);
+            let ideal = fit_positions(rot, &turtle);
+            if !planar || plane::acceptable(&shape.edges, &shape.order, &ideal) {
+                chosen = Some((theta.clone(), turtle, ideal, true));
+                break;
+            }
+            if chosen.is_none() {
+                chosen = Some((theta.clone(), turtle, ideal, false));
+            }
+        }
+        let (theta, turtle, ideal, clean) = chosen.unwrap();
+        self.pos = if clean {
             ideal
         } else {
-            match self.extend(rot, &shape, &faces, &theta, &turtle) {
+            let start = self
+                .extend(rot, &shape, &faces, &theta, &turtle)
+                .or_else(|| tutte(rot.len(), &shape, rot, &ideal));
+            match start {
                 Some(mut pos) => {
                     relax(&mut pos, &ideal, &shape);
                     pos
@@ -163,43 +155,44 @@ impl MapLayout {
     }
 }
 
-/// Whether a new leaf at p on an edge from v touches nothing drawn.
+/// Whether a new leaf at p on an edge from v touches nothing drawn; near
+/// things already crowding v it only keeps half their distance from v.
 fn clear_leaf(v: usize, p: P, pos: &[P], edges: &[(usize, usize)]) -> bool {
     let q = pos[v];
-    pos.iter().enumerate().all(|(x, &r)| {
-        plane::dist(p, r) >= plane::APART / 2.0
-            && (x == v || plane::seg_dist(r, q, p) >= plane::CLEAR)
-    }) && edges.iter().all(|&(a, b)| {
-        a == v
-            || b == v
-            || (!plane::cross(q, p, pos[a], pos[b])
-                && plane::seg_dist(p, pos[a], pos[b]) >= plane::CLEAR)
-    })
+    let vertices = pos.iter().enumerate().all(|(x, &r)| {
+        let room = plane::dist(q, r) / 2.0;
+        x == v
+            || (plane::dist(p, r) >= room.min(plane::APART / 2.0)
+                && plane::seg_dist(r, q, p) >= room.min(plane::CLEAR))
+    });
+    vertices
+        && edges.iter().all(|&(a, b)| {
+            let room = plane::seg_dist(q, pos[a], pos[b]) / 2.0;
+            a == v
+                || b == v
+                || (!plane::cross(q, p, pos[a], pos[b])
+                    && plane::seg_dist(p, pos[a], pos[b]) >= room.min(plane::CLEAR))
+        })
 }
 
 /// Pulls each vertex towards its ideal place, as far as a safe move goes.
-fn relax(pos: &mut [P], ideal: &[P], shape: &Shape) {
-    let n = pos.len();
-    let mut adj = vec![Vec::new(); n];
-    for &(a, b) in &shape.edges {
-        adj[a].push(b);
-        adj[b].push(a);
-    }
+fn relax(pos: &mut Vec<P>, ideal: &[P], shape: &Shape) {
+    let mut mover = Mover::new(std::mem::take(pos), &shape.edges);
+    let n = ideal.len();
     for _ in 0..SWEEPS {
         let mut moved = false;
         for v in 0..n {
-            let gap = plane::dist(pos[v], ideal[v]);
-            if gap < 1e-9 {
+            let at = mover.pos[v];
+            if plane::dist(at, ideal[v]) < 1e-9 {
                 continue;
             }
             let mut f = 1.0;
             for _ in 0..4 {
                 let to = (
-                    pos[v].0 + f * (ideal[v].0 - pos[v].0),
-                    pos[v].1 + f * (ideal[v].1 - pos[v].1),
+                    at.0 + f * (ideal[v].0 - at.0),
+                    at.1 + f * (ideal[v].1 - at.1),
                 );
-                if plane::safe_move(v, to, pos, &adj, &shape.edges) {
-                    pos[v] = to;
+                if mover.try_move(v, to) {
                     moved = true;
                     break;
                 }
@@ -210,6 +203,7 @@ fn relax(pos: &mut [P], ideal: &[P], shape: &Shape) {
             break;
         }
     }
+    *pos = mover.pos;
 }
 
 /// Door directions of v in a drawing where vertices below `placed` have

@@ -4,7 +4,11 @@
 mod angles;
 mod faces;
 pub mod map;
+mod mover;
 mod plane;
+mod shape;
+mod snap;
+mod tutte;
 
 use crate::world::World;
 use std::collections::VecDeque;

@@ -11,7 +11,7 @@ pub const APART: f64 = 0.5;
 pub const CLEAR: f64 = 0.15;
 const EPS: f64 = 1e-9;
 
-fn orient(a: P, b: P, c: P) -> f64 {
+pub fn orient(a: P, b: P, c: P) -> f64 {
     (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)
 }
 
@@ -37,7 +37,7 @@ pub fn seg_dist(p: P, a: P, b: P) -> f64 {
     dist(p, (a.0 + t * dx, a.1 + t * dy))
 }
 
-fn in_triangle(p: P, a: P, b: P, c: P) -> bool {
+pub fn in_triangle(p: P, a: P, b: P, c: P) -> bool {
     let (d1, d2, d3) = (orient(a, b, p), orient(b, c, p), orient(c, a, p));
     let neg = d1 < -EPS || d2 < -EPS || d3 < -EPS;
     let pos = d1 > EPS || d2 > EPS || d3 > EPS;
@@ -132,40 +132,6 @@ pub fn clockwise(pos: &[P], v: usize, around: &[usize]) -> bool {
         turn += step;
     }
     (turn - TAU).abs() < 1e-6
-}
-
-/// Whether moving v from where it is to `to` in a straight line keeps the
-/// drawing acceptable and its topology unchanged: no vertex lies in a
-/// triangle swept by one of v's edges and the new edges cross nothing (an
-/// edge entering a swept triangle would have to leave it by a new edge).
-pub fn safe_move(v: usize, to: P, pos: &[P], adj: &[Vec<usize>], edges: &[(usize, usize)]) -> bool {
-    let from = pos[v];
-    for (x, &p) in pos.iter().enumerate() {
-        if x != v && dist(p, to) < APART && dist(p, to) < dist(p, from) {
-            return false;
-        }
-    }
-    for &w in &adj[v] {
-        for (x, &p) in pos.iter().enumerate() {
-            if x != v && x != w && in_triangle(p, from, to, pos[w]) {
-                return false;
-            }
-            if x != v && x != w && seg_dist(p, to, pos[w]) < CLEAR {
-                return false;
-            }
-        }
-        for &(a, b) in edges {
-            if a != v && b != v && a != w && b != w && cross(to, pos[w], pos[a], pos[b]) {
-                return false;
-            }
-        }
-    }
-    for &(a, b) in edges {
-        if a != v && b != v && seg_dist(to, pos[a], pos[b]) < CLEAR {
-            return false;
-        }
-    }
-    true
 }
 
 #[cfg(test)]
