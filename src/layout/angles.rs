@@ -17,13 +17,8 @@ use std::f64::consts::{PI, TAU};
 pub fn corner_angles(rot: &Rotation, faces: &Faces) -> Vec<f64> {
     let n = rot.len();
     let corners = faces.face.len();
-    let complete = !faces.open.iter().any(|&o| o);
     // In a complete map one face is the outside; the longest looks most like it.
-    let outer = if complete {
-        (0..faces.count()).max_by_key(|&f| (faces.len[f], usize::MAX - f))
-    } else {
-        None
-    };
+    let outer = faces.outer();
     let mut target = vec![0.0; corners];
     let mut weight = vec![0.0; corners];
     for v in 0..n {
@@ -105,7 +100,26 @@ pub fn corner_angles(rot: &Rotation, faces: &Faces) -> Vec<f64> {
     for r in 0..rows {
         b[r] = if active[r] { rhs[r] - b[r] } else { 0.0 };
     }
-    let lambda = conjugate_gradient(&mut mul, &b, vec![0.0; rows], 1e-10, 4 * rows + 50);
+    let mut diag = vec![1.0; rows];
+    for d in diag.iter_mut().take(n) {
+        *d = 0.0;
+    }
+    for r in n..rows {
+        diag[r] = 0.0;
+    }
+    for c in 0..corners {
+        diag[vertex_of[c]] += 1.0 / weight[c];
+        let r = row_of_face[faces.face[c]];
+        if r != usize::MAX {
+            diag[r] += 1.0 / weight[c];
+        }
+    }
+    for r in 0..rows {
+        if !active[r] {
+            diag[r] = 1.0;
+        }
+    }
+    let lambda = conjugate_gradient(&mut mul, &diag, &b, vec![0.0; rows], 1e-9, 2 * rows + 50);
     let mut theta = vec![0.0; corners];
     apply_at(&lambda, &mut theta);
     for c in 0..corners {
@@ -123,9 +137,12 @@ pub fn corner_angles(rot: &Rotation, faces: &Faces) -> Vec<f64> {
     theta
 }
 
-/// Solves M x = b for a symmetric positive definite M given as a product.
+/// Solves M x = b for a symmetric positive definite M given as a product,
+/// preconditioned by M's diagonal `diag` (weights of very different sizes
+/// would otherwise cost thousands of iterations).
 pub fn conjugate_gradient(
     mul: &mut dyn FnMut(&[f64], &mut [f64]),
+    diag: &[f64],
     b: &[f64],
     mut x: Vec<f64>,
     tol: f64,
@@ -135,11 +152,17 @@ pub fn conjugate_gradient(
     let mut ax = vec![0.0; len];
     mul(&x, &mut ax);
     let mut r: Vec<f64> = (0..len).map(|i| b[i] - ax[i]).collect();
-    let mut p = r.clone();
-    let mut rr: f64 = r.iter().map(|v| v * v).sum();
+    let inv: Vec<f64> = diag
+        .iter()
+        .map(|d| if *d > 1e-300 { 1.0 / d } else { 1.0 })
+        .collect();
+    let mut z: Vec<f64> = (0..len).map(|i| r[i] * inv[i]).collect();
+    let mut p = z.clone();
+    let mut rz: f64 = r.iter().zip(&z).map(|(a, b)| a * b).sum();
     let scale = b.iter().map(|v| v * v).sum::<f64>().max(1.0);
     let mut ap = vec![0.0; len];
     for _ in 0..max_iter {
+        let rr: f64 = r.iter().map(|v| v * v).sum();
         if rr <= tol * tol * scale {
             break;
         }
@@ -148,16 +171,17 @@ pub fn conjugate_gradient(
         if pap.abs() < 1e-300 {
             break;
         }
-        let alpha = rr / pap;
+        let alpha = rz / pap;
         for i in 0..len {
             x[i] += alpha * p[i];
             r[i] -= alpha * ap[i];
+            z[i] = r[i] * inv[i];
         }
-        let next: f64 = r.iter().map(|v| v * v).sum();
-        let beta = next / rr;
-        rr = next;
+        let next: f64 = r.iter().zip(&z).map(|(a, b)| a * b).sum();
+        let beta = next / rz;
+        rz = next;
         for i in 0..len {
-            p[i] = r[i] + beta * p[i];
+            p[i] = z[i] + beta * p[i];
         }
     }
     x
@@ -323,7 +347,10 @@ pub fn fit_positions(rot: &Rotation, dir: &[Vec<f64>]) -> Vec<(f64, f64)> {
             .iter()
             .map(|p| if axis == 0 { p.0 } else { p.1 })
             .collect();
-        let x = conjugate_gradient(&mut mul_free, &b, start, 1e-9, 2 * n + 20);
+        let diag: Vec<f64> = (0..n)
+            .map(|v| if roots[v] { 1.0 } else { adj[v].len() as f64 })
+            .collect();
+        let x = conjugate_gradient(&mut mul_free, &diag, &b, start, 1e-9, 2 * n + 20);
         for v in 0..n {
             if axis == 0 {
                 pos[v].0 = x[v];

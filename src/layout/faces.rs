@@ -70,6 +70,46 @@ impl Faces {
     pub fn corner(&self, v: usize, i: usize) -> usize {
         self.first[v] + i
     }
+
+    /// The closed face that looks like the outside: the one whose corners,
+    /// each taking what its vertex leaves over from its other closed faces
+    /// (at their regular angles), add up to more than a k-gon's inside
+    /// ((k - 2)·180°) would, by the widest margin. A complete map always has
+    /// one (the longest face if none looks so).
+    pub fn outer(&self) -> Option<usize> {
+        use std::f64::consts::PI;
+        let regular = |f: usize| (self.len[f] as f64 - 2.0) * PI / self.len[f] as f64;
+        let mut sum = vec![0.0; self.count()];
+        for v in 0..self.first.len() - 1 {
+            let range = self.first[v]..self.first[v + 1];
+            for c in range.clone() {
+                let f = self.face[c];
+                if self.open[f] {
+                    continue;
+                }
+                let (mut fixed, mut sharing) = (0.0, 0);
+                for c2 in range.clone() {
+                    let g = self.face[c2];
+                    if g == f || self.open[g] {
+                        sharing += 1;
+                    } else {
+                        fixed += regular(g);
+                    }
+                }
+                sum[f] += (std::f64::consts::TAU - fixed) / sharing as f64;
+            }
+        }
+        let margin = |f: usize| sum[f] - self.len[f] as f64 * PI;
+        let best = (0..self.count())
+            .filter(|&f| !self.open[f] && margin(f) > 1e-6)
+            .max_by(|&a, &b| margin(a).total_cmp(&margin(b)).then(b.cmp(&a)));
+        let complete = !self.open.iter().any(|&o| o);
+        best.or_else(|| {
+            complete
+                .then(|| (0..self.count()).max_by_key(|&f| (self.len[f], usize::MAX - f)))
+                .flatten()
+        })
+    }
 }
 
 /// Euler's formula on the map (stubs add a vertex and an edge each, so they

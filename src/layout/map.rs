@@ -26,7 +26,7 @@ pub type Rotation = Vec<Vec<Option<(usize, usize)>>>;
 /// A stub's length, in edge lengths.
 const STUB: f64 = 0.3;
 /// Sweeps of the pull towards the ideal drawing per update.
-const SWEEPS: usize = 12;
+const SWEEPS: usize = 6;
 
 /// Incremental layout state: the last map and its drawing.
 #[derive(Clone, Debug, Default)]
@@ -183,7 +183,7 @@ fn relax(pos: &mut Vec<P>, ideal: &[P], shape: &Shape) {
         let mut moved = false;
         for v in 0..n {
             let at = mover.pos[v];
-            if plane::dist(at, ideal[v]) < 1e-9 {
+            if plane::dist(at, ideal[v]) < 1e-3 {
                 continue;
             }
             let mut f = 1.0;
@@ -197,6 +197,39 @@ fn relax(pos: &mut Vec<P>, ideal: &[P], shape: &Shape) {
                     break;
                 }
                 f /= 2.0;
+            }
+        }
+        if !moved {
+            break;
+        }
+    }
+    // Where the ideal itself is crowded, push crowded vertices apart.
+    for _ in 0..SWEEPS / 2 {
+        let mut moved = false;
+        for v in 0..n {
+            let at = mover.pos[v];
+            let near = mover
+                .near_vertices(at, at, plane::APART)
+                .into_iter()
+                .filter(|&u| u != v)
+                .map(|u| (plane::dist(at, mover.pos[u]), u))
+                .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            if let Some((d, u)) = near
+                && d < plane::APART
+            {
+                let away = if d > 1e-9 {
+                    ((at.0 - mover.pos[u].0) / d, (at.1 - mover.pos[u].1) / d)
+                } else {
+                    (1.0, 0.0)
+                };
+                let push = (plane::APART - d) * 0.6 + 0.01;
+                for f in [1.0, 0.5, 0.25] {
+                    let to = (at.0 + f * push * away.0, at.1 + f * push * away.1);
+                    if mover.try_move(v, to) {
+                        moved = true;
+                        break;
+                    }
+                }
             }
         }
         if !moved {

@@ -94,7 +94,7 @@ impl Mover {
         }
     }
 
-    fn near_vertices(&self, a: P, b: P, pad: f64) -> Vec<usize> {
+    pub fn near_vertices(&self, a: P, b: P, pad: f64) -> Vec<usize> {
         let ((x0, y0), (x1, y1)) = span(a, b, pad);
         let mut out = Vec::new();
         for x in x0..=x1 {

@@ -19,12 +19,7 @@ pub fn snap(rot: &Rotation, faces: &Faces, theta: &[f64]) -> Option<Vec<f64>> {
     if rot.iter().any(|d| d.len() > 4 || d.is_empty()) {
         return None;
     }
-    let complete = !faces.open.iter().any(|&o| o);
-    let outer = if complete {
-        (0..faces.count()).max_by_key(|&f| (faces.len[f], usize::MAX - f))
-    } else {
-        None
-    };
+    let outer = faces.outer();
     let nf = faces.count();
     // Nodes: vertices 0..n, faces n..n+nf; a slack face takes any sum.
     let slack: Vec<bool> = (0..nf).map(|f| faces.open[f] || Some(f) == outer).collect();

@@ -142,7 +142,16 @@ pub fn tutte(
             }
         };
         let start: Vec<f64> = out.iter().map(|&p| coord(p)).collect();
-        let x = conjugate_gradient(&mut mul, &b, start, 1e-12, 4 * total + 100);
+        let diag: Vec<f64> = (0..total)
+            .map(|v| {
+                if fixed[v].is_some() {
+                    1.0
+                } else {
+                    adj[v].len() as f64
+                }
+            })
+            .collect();
+        let x = conjugate_gradient(&mut mul, &diag, &b, start, 1e-12, 4 * total + 100);
         for v in 0..total {
             if axis == 0 {
                 out[v].0 = x[v];
