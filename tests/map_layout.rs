@@ -90,120 +90,170 @@ fn closest(pos: &[(f64, f64)]) -> f64 {
     best
 }
 
+fn grid_edges(rot: &Rotation, pos: &[(f64, f64)]) -> (usize, usize) {
+    let (mut unit, mut all) = (0, 0);
+    for v in 0..rot.len() {
+        for &(w, _) in rot[v].iter().flatten() {
+            if w > v {
+                all += 1;
+                let (dx, dy) = (pos[w].0 - pos[v].0, pos[w].1 - pos[v].1);
+                let axis = (dx.abs() < 1e-6 && (dy.abs() - 1.0).abs() < 1e-6)
+                    || (dy.abs() < 1e-6 && (dx.abs() - 1.0).abs() < 1e-6);
+                unit += axis as usize;
+            }
+        }
+    }
+    (unit, all)
+}
+
+/// Every step of a run of each algorithm on every shipped scenario: a planar
+/// map never has a crossing and always has its doors clockwise; the final
+/// one keeps its vertices apart. Prints the crossing table.
 #[test]
-fn survey() {
-    for (name, s) in shipped()
-        .into_iter()
-        .filter(|(n, _)| std::env::var("ONLY").map_or(true, |o| n.contains(&o)))
-    {
+fn every_planar_step_is_drawn_without_crossings_in_door_order() {
+    let mut failures = Vec::new();
+    for (name, s) in shipped() {
         for algo in ["movable-epsilon", "knots-door"] {
             let maps = maps(&s, algo);
             let mut layout = MapLayout::new();
-            let (mut bad, mut unordered, mut crowded, mut planar_steps) = (0, 0, 0, 0);
-            let t = std::time::Instant::now();
-            for rot in &maps {
+            for (k, rot) in maps.iter().enumerate() {
                 let pos = layout.update(rot).to_vec();
-                if genus(rot) == 0 {
-                    planar_steps += 1;
-                    bad += (crossings(rot, &pos) > 0) as usize;
-                    unordered += (0..rot.len()).any(|v| !clockwise(rot, &layout, v)) as usize;
-                    crowded += (closest(&pos) < 0.5 - 1e-9) as usize;
+                if genus(rot) > 0 {
+                    continue;
+                }
+                if crossings(rot, &pos) > 0 {
+                    failures.push(format!(
+                        "{name} {algo} step {k}: {} crossings",
+                        crossings(rot, &pos)
+                    ));
+                }
+                if let Some(v) = (0..rot.len()).find(|&v| !clockwise(rot, &layout, v)) {
+                    failures.push(format!("{name} {algo} step {k}: doors of {v} out of order"));
                 }
             }
-            let el = t.elapsed();
             let last = maps.last().unwrap();
-            let pos = layout.positions().to_vec();
+            let pos = layout.positions();
+            let (unit, all) = grid_edges(last, pos);
             println!(
-                "{name:14} {algo:16} n={:4} g={} final x={:3} order {} closest {:.2} | steps x {bad} order {unordered} crowded {crowded} / {planar_steps}  {:?}",
+                "{name:14} {algo:16} n={:3} genus {} final crossings {:2} closest {:.2} grid edges {unit}/{all}",
                 last.len(),
                 genus(last),
-                crossings(last, &pos),
-                (0..last.len()).all(|v| clockwise(last, &layout, v)),
-                closest(&pos),
-                el
+                crossings(last, pos),
+                closest(pos)
+            );
+            if genus(last) == 0 && closest(pos) < 0.5 {
+                failures.push(format!(
+                    "{name} {algo}: final vertices {:.2} apart",
+                    closest(pos)
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+fn final_layout(name: &str, algo: &str) -> (Rotation, MapLayout) {
+    let (_, s) = shipped().into_iter().find(|(n, _)| n == name).unwrap();
+    let maps = maps(&s, algo);
+    let mut layout = MapLayout::new();
+    for rot in &maps {
+        layout.update(rot);
+    }
+    (maps.last().unwrap().clone(), layout)
+}
+
+#[test]
+fn complete_lattices_are_exact_grids() {
+    for name in ["lattice-4x4", "lattice-8x8", "lattice-20x20"] {
+        for algo in ["movable-epsilon", "knots-door"] {
+            let (rot, layout) = final_layout(name, algo);
+            let pos = layout.positions();
+            let (unit, all) = grid_edges(&rot, pos);
+            assert_eq!(unit, all, "{name} {algo}: edges off the grid");
+            assert!((closest(pos) - 1.0).abs() < 1e-6, "{name} {algo}");
+            // Start at the origin, door 0 of v0 north.
+            assert!(pos[0].0.abs() < 1e-9 && pos[0].1.abs() < 1e-9);
+            let p = layout.stub(0, 0);
+            assert!(
+                p.0.abs() < 1e-9 && p.1 > 0.0,
+                "{name}: door 0 of v0 points north"
+            );
+        }
+    }
+}
+
+/// Mean distance a vertex already drawn moves from one augmentation to the
+/// next, in edge lengths.
+fn mean_shift(name: &str, algo: &str) -> f64 {
+    let (_, s) = shipped().into_iter().find(|(n, _)| n == name).unwrap();
+    let maps = maps(&s, algo);
+    let mut layout = MapLayout::new();
+    let mut before: Vec<(f64, f64)> = Vec::new();
+    let (mut total, mut count) = (0.0, 0);
+    for rot in &maps {
+        let pos = layout.update(rot);
+        for (a, b) in before.iter().zip(pos) {
+            total += ((a.0 - b.0).powi(2) + (a.1 - b.1).powi(2)).sqrt();
+            count += 1;
+        }
+        before = pos.to_vec();
+    }
+    total / count.max(1) as f64
+}
+
+#[test]
+fn drawn_vertices_move_little_per_augmentation() {
+    // Lattices stay grids as they grow; maps with holes still jump where a
+    // closing face shows a guessed corner wrong (measured 0.8 to 1.0).
+    for (name, bound) in [
+        ("lattice-8x8", 0.1),
+        ("lattice-20x20", 0.1),
+        ("default", 1.2),
+        ("office", 0.2),
+        ("holes-10x10", 1.2),
+    ] {
+        for algo in ["movable-epsilon", "knots-door"] {
+            let shift = mean_shift(name, algo);
+            println!("{name} {algo}: mean shift {shift:.4}");
+            assert!(
+                shift <= bound,
+                "{name} {algo}: vertices move {shift:.3} per augmentation"
             );
         }
     }
 }
 
 #[test]
-fn debug_one() {
-    let (_, s) = shipped()
-        .into_iter()
-        .find(|(n, _)| n == "holes-10x10")
-        .unwrap();
-    let maps = maps(&s, "movable-epsilon");
-    let mut layout = MapLayout::new();
-    for (k, rot) in maps.iter().enumerate() {
-        layout.update(rot);
-        if let Some(v) = (0..rot.len()).find(|&v| !clockwise(rot, &layout, v)) {
-            let pos = layout.positions();
-            eprintln!("step {k} vertex {v} at {:?} doors {:?}", pos[v], rot[v]);
-            for i in 0..rot[v].len() {
-                let p = layout.stub(v, i);
-                eprintln!(
-                    "  door {i} angle {:.3}",
-                    (p.1 - pos[v].1).atan2(p.0 - pos[v].0)
-                );
-            }
-            for &(w, _) in rot[v].iter().flatten() {
-                eprintln!(
-                    "  nb {w} at {:?} angle {:.3}",
-                    pos[w],
-                    (pos[w].1 - pos[v].1).atan2(pos[w].0 - pos[v].0)
-                );
-            }
-            break;
+fn the_same_maps_give_the_same_drawing() {
+    for name in ["torus-4x4", "petersen", "holes-10x10"] {
+        let (_, s) = shipped().into_iter().find(|(n, _)| n == name).unwrap();
+        let maps = maps(&s, "knots-door");
+        let (mut a, mut b) = (MapLayout::new(), MapLayout::new());
+        for rot in &maps {
+            assert_eq!(a.update(rot), b.update(rot), "{name}");
         }
     }
 }
 
 #[test]
-fn dump_svg() {
-    let Ok(which) = std::env::var("DUMP") else {
-        return;
-    };
-    let (_, s) = shipped().into_iter().find(|(n, _)| *n == which).unwrap();
-    let maps = maps(&s, "movable-epsilon");
-    let step: usize = std::env::var("STEP")
-        .ok()
-        .and_then(|x| x.parse().ok())
-        .unwrap_or(maps.len() - 1);
-    let mut layout = MapLayout::new();
-    for rot in &maps[..=step] {
-        layout.update(rot);
+fn genus_and_crossings_see_what_the_scenarios_are() {
+    for (name, want) in [
+        ("torus-4x4", 1),
+        ("petersen", 2),
+        ("lattice-8x8", 0),
+        ("self-loop", 0),
+        ("parallel", 0),
+    ] {
+        let (rot, _) = final_layout(name, "movable-epsilon");
+        assert_eq!(genus(&rot), want, "{name}");
     }
-    let rot = &maps[step];
-    let pos = layout.positions();
-    let mut out = String::from(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"-30 -30 60 60\" width=\"900\" height=\"900\"><rect x=\"-30\" y=\"-30\" width=\"60\" height=\"60\" fill=\"white\"/>",
-    );
-    for v in 0..rot.len() {
-        for (i, d) in rot[v].iter().enumerate() {
-            match d {
-                Some((w, _)) => {
-                    out += &format!(
-                        "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"black\" stroke-width=\"0.05\"/>",
-                        pos[v].0, -pos[v].1, pos[*w].0, -pos[*w].1
-                    )
-                }
-                None => {
-                    let p = layout.stub(v, i);
-                    out += &format!(
-                        "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"red\" stroke-width=\"0.05\"/>",
-                        pos[v].0, -pos[v].1, p.0, -p.1
-                    )
-                }
-            }
-        }
-        out += &format!(
-            "<circle cx=\"{}\" cy=\"{}\" r=\"0.1\" fill=\"blue\"/><text x=\"{}\" y=\"{}\" font-size=\"0.3\">{v}</text>",
-            pos[v].0,
-            -pos[v].1,
-            pos[v].0 + 0.1,
-            -pos[v].1 - 0.1
-        );
-    }
-    out += "</svg>";
-    std::fs::write("/tmp/dump.svg", out).unwrap();
+    // A square with both diagonals, drawn as a square: they cross once.
+    let rot: Rotation = vec![
+        vec![Some((1, 0)), Some((2, 0)), Some((3, 0))],
+        vec![Some((0, 0)), Some((3, 1)), Some((2, 1))],
+        vec![Some((0, 1)), Some((1, 2)), Some((3, 2))],
+        vec![Some((0, 2)), Some((1, 1)), Some((2, 2))],
+    ];
+    let square = [(0.0, 0.0), (0.0, 1.0), (1.0, 1.0), (1.0, 0.0)];
+    assert_eq!(crossings(&rot, &square), 1);
 }

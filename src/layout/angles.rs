@@ -14,11 +14,10 @@ use std::collections::VecDeque;
 use std::f64::consts::{PI, TAU};
 
 /// Corner angles in radians, indexed like `Faces::face`.
-pub fn corner_angles(rot: &Rotation, faces: &Faces) -> Vec<f64> {
+pub fn corner_angles(rot: &Rotation, faces: &Faces, outer: Option<usize>) -> Vec<f64> {
     let n = rot.len();
     let corners = faces.face.len();
     // In a complete map one face is the outside; the longest looks most like it.
-    let outer = faces.outer();
     let mut target = vec![0.0; corners];
     let mut weight = vec![0.0; corners];
     for v in 0..n {
@@ -54,11 +53,14 @@ pub fn corner_angles(rot: &Rotation, faces: &Faces) -> Vec<f64> {
     let mut row_of_face = vec![usize::MAX; faces.count()];
     let mut rows = n;
     let mut rhs: Vec<f64> = vec![TAU; n];
+    // In a complete map the outer face's sum follows from the others.
+    let complete = !faces.open.iter().any(|&o| o);
     for f in 0..faces.count() {
-        if !faces.open[f] && Some(f) != outer {
+        if !faces.open[f] && (Some(f) != outer || !complete) {
             row_of_face[f] = rows;
             rows += 1;
-            rhs.push((faces.len[f] as f64 - 2.0) * PI);
+            let turn = if Some(f) == outer { 2.0 } else { -2.0 };
+            rhs.push((faces.len[f] as f64 + turn) * PI);
         }
     }
     let vertex_of: Vec<usize> = (0..n)

@@ -13,6 +13,8 @@ pub struct Faces {
     pub len: Vec<usize>,
     /// Whether a face holds an open door: its boundary is not known yet.
     pub open: Vec<bool>,
+    /// The vertices met walking round each face (with the face on the left).
+    pub walk: Vec<Vec<usize>>,
 }
 
 impl Faces {
@@ -24,7 +26,7 @@ impl Faces {
         }
         let total = *first.last().unwrap();
         let mut face = vec![usize::MAX; total];
-        let (mut len, mut open) = (Vec::new(), Vec::new());
+        let (mut len, mut open, mut walks) = (Vec::new(), Vec::new(), Vec::new());
         // Corner (v, i - 1) is the one walked through on entering dart (v, i).
         let next = |v: usize, i: usize| -> (usize, usize) {
             match rot[v][i] {
@@ -41,7 +43,9 @@ impl Faces {
                 let f = len.len();
                 let (mut k, mut is_open) = (0, false);
                 let (mut x, mut y) = (v, i);
+                let mut walk = Vec::new();
                 loop {
+                    walk.push(x);
                     let dx = rot[x].len();
                     face[first[x] + (y + dx - 1) % dx] = f;
                     k += 1;
@@ -53,6 +57,7 @@ impl Faces {
                 }
                 len.push(k);
                 open.push(is_open);
+                walks.push(walk);
             }
         }
         Faces {
@@ -60,6 +65,7 @@ impl Faces {
             face,
             len,
             open,
+            walk: walks,
         }
     }
 
@@ -76,8 +82,31 @@ impl Faces {
     /// (at their regular angles), add up to more than a k-gon's inside
     /// ((k - 2)·180°) would, by the widest margin. A complete map always has
     /// one (the longest face if none looks so).
-    pub fn outer(&self) -> Option<usize> {
-        use std::f64::consts::PI;
+    ///
+    /// With an earlier drawing of the vertices, the outer face is the one
+    /// whose walk goes clockwise there (inner walks go anticlockwise).
+    pub fn outer(&self, drawn: &[(f64, f64)]) -> Option<usize> {
+        use std::f64::consts::{PI, TAU};
+        let area = |f: usize| -> Option<f64> {
+            let w = &self.walk[f];
+            if w.iter().any(|&v| v >= drawn.len()) {
+                return None;
+            }
+            let mut a = 0.0;
+            for i in 0..w.len() {
+                let (p, q) = (drawn[w[i]], drawn[w[(i + 1) % w.len()]]);
+                a += p.0 * q.1 - q.0 * p.1;
+            }
+            Some(a / 2.0)
+        };
+        let clockwise = (0..self.count())
+            .filter(|&f| !self.open[f])
+            .filter_map(|f| area(f).map(|a| (a, f)))
+            .filter(|&(a, _)| a < -1e-6)
+            .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        if let Some((_, f)) = clockwise {
+            return Some(f);
+        }
         let regular = |f: usize| (self.len[f] as f64 - 2.0) * PI / self.len[f] as f64;
         let mut sum = vec![0.0; self.count()];
         for v in 0..self.first.len() - 1 {
@@ -87,21 +116,29 @@ impl Faces {
                 if self.open[f] {
                     continue;
                 }
+                // Open corners as in a lattice (right angles) where they fit.
+                let d = range.len();
+                let open_angle = if d <= 4 { PI / 2.0 } else { TAU / d as f64 };
                 let (mut fixed, mut sharing) = (0.0, 0);
                 for c2 in range.clone() {
                     let g = self.face[c2];
-                    if g == f || self.open[g] {
+                    if g == f {
                         sharing += 1;
+                    } else if self.open[g] {
+                        fixed += open_angle;
                     } else {
                         fixed += regular(g);
                     }
                 }
-                sum[f] += (std::f64::consts::TAU - fixed) / sharing as f64;
+                sum[f] += (TAU - fixed).max(0.0) / sharing as f64;
             }
         }
         let margin = |f: usize| sum[f] - self.len[f] as f64 * PI;
+        // A face drawn anticlockwise before is inside, whatever its corners
+        // say; so is a small one (a room's four walls are rarely all there is).
+        let inside = |f: usize| area(f).is_some_and(|a| a > 1e-6) || self.len[f] < 6;
         let best = (0..self.count())
-            .filter(|&f| !self.open[f] && margin(f) > 1e-6)
+            .filter(|&f| !self.open[f] && !inside(f) && margin(f) > 1e-6)
             .max_by(|&a, &b| margin(a).total_cmp(&margin(b)).then(b.cmp(&a)));
         let complete = !self.open.iter().any(|&o| o);
         best.or_else(|| {

@@ -35,6 +35,9 @@ pub struct MapLayout {
     pos: Vec<P>,
     /// The direction of every door in the drawing (radians, x east, y north).
     dir: Vec<Vec<f64>>,
+    /// The last right-angle corners that made an exact grid: the next
+    /// rounding keeps to them, so guesses at the frontier do not flip.
+    right: Vec<f64>,
 }
 
 impl MapLayout {
@@ -53,23 +56,30 @@ impl MapLayout {
         let faces = Faces::trace(rot);
         let shape = Shape::of(rot);
         let planar = super::faces::genus(rot) == 0;
-        let smooth = corner_angles(rot, &faces);
-        // Right angles first (a lattice piece as a grid), else the smooth ones.
-        let mut tries: Vec<Vec<f64>> = snap(rot, &faces, &smooth).into_iter().collect();
-        tries.push(smooth);
-        let mut chosen = None;
-        for theta in &tries {
-            let turtle = door_directions(rot, &faces, theta);
+        let outer = faces.outer(&self.pos);
+        let smooth = corner_angles(rot, &faces, outer);
+        let mut prior = smooth.clone();
+        prior[..self.right.len()].copy_from_slice(&self.right);
+        // Right angles first (a lattice piece as an exact grid), else the
+        // smooth angles.
+        let mut tries = Vec::new();
+        let snapped = snap(rot, &faces, outer, &prior);
+        if let Some(right) = snapped {
+            let turtle = door_directions(rot, &faces, &right);
             let ideal = fit_positions(rot, &turtle);
-            if !planar || plane::acceptable(&shape.edges, &shape.order, &ideal) {
-                chosen = Some((theta.clone(), turtle, ideal, true));
-                break;
-            }
-            if chosen.is_none() {
-                chosen = Some((theta.clone(), turtle, ideal, false));
+            if unit_edges(&shape.edges, &ideal) {
+                self.right = right.clone();
+                tries.push((right, turtle, ideal));
             }
         }
-        let (theta, turtle, ideal, clean) = chosen.unwrap();
+        let turtle = door_directions(rot, &faces, &smooth);
+        let ideal = fit_positions(rot, &turtle);
+        tries.push((smooth, turtle, ideal));
+        let clean = tries
+            .iter()
+            .position(|t| !planar || plane::acceptable(&shape.edges, &shape.order, &t.2));
+        let (theta, turtle, ideal) = tries.swap_remove(clean.unwrap_or(0));
+        let clean = clean.is_some();
         self.pos = if clean {
             ideal
         } else {
@@ -305,6 +315,13 @@ fn drawn_directions(
         i = j;
     }
     out
+}
+
+/// Whether every edge has length 1: the angles closed up exactly.
+fn unit_edges(edges: &[(usize, usize)], pos: &[P]) -> bool {
+    edges
+        .iter()
+        .all(|&(a, b)| (plane::dist(pos[a], pos[b]) - 1.0).abs() < 1e-6)
 }
 
 /// Whether `new` only adds to `old`: the same doors, joined doors unchanged.

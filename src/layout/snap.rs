@@ -14,17 +14,23 @@ use std::f64::consts::FRAC_PI_2;
 
 /// Corner angles in right angles, or `None` when the map is no lattice piece
 /// or no such rounding exists.
-pub fn snap(rot: &Rotation, faces: &Faces, theta: &[f64]) -> Option<Vec<f64>> {
+pub fn snap(
+    rot: &Rotation,
+    faces: &Faces,
+    outer: Option<usize>,
+    theta: &[f64],
+) -> Option<Vec<f64>> {
     let n = rot.len();
     if rot.iter().any(|d| d.len() > 4 || d.is_empty()) {
         return None;
     }
-    let outer = faces.outer();
     let nf = faces.count();
     // Nodes: vertices 0..n, faces n..n+nf; a slack face takes any sum.
-    let slack: Vec<bool> = (0..nf).map(|f| faces.open[f] || Some(f) == outer).collect();
+    // The outer face is held to its sum too: without it nothing would
+    // straighten a lattice's rim.
+    let slack: Vec<bool> = faces.open.clone();
     for f in 0..nf {
-        if !slack[f] && (faces.len[f] < 4 || faces.len[f] % 2 == 1) {
+        if !slack[f] && Some(f) != outer && (faces.len[f] < 4 || faces.len[f] % 2 == 1) {
             return None;
         }
     }
@@ -43,7 +49,8 @@ pub fn snap(rot: &Rotation, faces: &Faces, theta: &[f64]) -> Option<Vec<f64>> {
         excess[v] = -4;
     }
     for f in 0..nf {
-        excess[n + f] = -(2 * faces.len[f] as i32 - 4);
+        let turn = if Some(f) == outer { 4 } else { -4 };
+        excess[n + f] = -(2 * faces.len[f] as i32 + turn);
     }
     for c in 0..corners {
         excess[vertex_of[c]] += x[c];
@@ -200,8 +207,8 @@ mod tests {
     fn a_lattice_with_a_hole_snaps_to_right_angles() {
         let rot = grid(6, &[7, 14, 15, 22, 28]);
         let faces = Faces::trace(&rot);
-        let theta = corner_angles(&rot, &faces);
-        let s = snap(&rot, &faces, &theta).expect("a lattice snaps");
+        let theta = corner_angles(&rot, &faces, faces.outer(&[]));
+        let s = snap(&rot, &faces, faces.outer(&[]), &theta).expect("a lattice snaps");
         assert!(
             s.iter()
                 .all(|t| (t / FRAC_PI_2 - (t / FRAC_PI_2).round()).abs() < 1e-9)
