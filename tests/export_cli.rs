@@ -220,3 +220,150 @@ fn a_bad_trace_is_refused_with_the_loaders_message() {
     let out = clew(&["export", "bad.ron"], dir.path());
     assert_eq!(out.status.code(), Some(2));
 }
+
+/// The segments of `<line class="edge s" …>` elements in an SVG frame.
+fn edge_lines(svg: &str, class: &str) -> Vec<[f64; 4]> {
+    svg.lines()
+        .filter(|l| l.starts_with(&format!("<line class=\"{class}\"")))
+        .map(|l| {
+            let num = |key: &str| -> f64 {
+                let from = l.find(&format!(" {key}=\"")).unwrap() + key.len() + 3;
+                let to = l[from..].find('"').unwrap() + from;
+                l[from..to].parse().unwrap()
+            };
+            [num("x1"), num("y1"), num("x2"), num("y2")]
+        })
+        .collect()
+}
+
+fn proper_crossings(segs: &[[f64; 4]]) -> usize {
+    let orient = |a: (f64, f64), b: (f64, f64), c: (f64, f64)| {
+        (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)
+    };
+    let mut count = 0;
+    for (i, s) in segs.iter().enumerate() {
+        for t in &segs[i + 1..] {
+            let (a, b, c, d) = ((s[0], s[1]), (s[2], s[3]), (t[0], t[1]), (t[2], t[3]));
+            let shared = [a, b].iter().any(|p| {
+                [c, d]
+                    .iter()
+                    .any(|q| (p.0 - q.0).abs() < 0.2 && (p.1 - q.1).abs() < 0.2)
+            });
+            let (o1, o2, o3, o4) = (
+                orient(a, b, c),
+                orient(a, b, d),
+                orient(c, d, a),
+                orient(c, d, b),
+            );
+            if !shared && o1 * o2 < -1e-6 && o3 * o4 < -1e-6 {
+                count += 1;
+            }
+        }
+    }
+    count
+}
+
+#[test]
+fn the_map_view_draws_s_as_lines_a_reader_can_check() {
+    let dir = tempfile::tempdir().unwrap();
+    trace(dir.path(), "movable-epsilon", "m.ron");
+    let out = clew(
+        &["export", "m.ron", "--svg", "map", "--view", "map"],
+        dir.path(),
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut frames: Vec<_> = std::fs::read_dir(dir.path().join("map"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    frames.sort();
+    assert!(frames.len() > 5);
+    for (k, path) in frames.iter().enumerate() {
+        let svg = std::fs::read_to_string(path).unwrap();
+        well_formed(&svg).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        assert!(svg.contains("the robot's map"));
+        // As many drawn edges as the caption says S has, and no crossing
+        // among the straight ones (the holes lattice is planar).
+        let m: usize = svg
+            .split(" edges · U")
+            .next()
+            .and_then(|s| s.rsplit(' ').next())
+            .unwrap()
+            .parse()
+            .unwrap();
+        let lines = edge_lines(&svg, "edge s");
+        let paths = svg.matches("<path class=\"edge s\"").count();
+        assert_eq!(lines.len() + paths, m, "frame {k}");
+        assert_eq!(proper_crossings(&lines), 0, "frame {k} has crossings");
+    }
+    let last = std::fs::read_to_string(frames.last().unwrap()).unwrap();
+    assert!(last.contains("U 0 half-edges"));
+    assert_eq!(last.matches("class=\"stub u\"").count(), 0);
+    let first = std::fs::read_to_string(&frames[0]).unwrap();
+    assert!(
+        first.matches("class=\"stub u\"").count() > 0,
+        "the first frame shows U's stubs"
+    );
+    // The world view (the default) draws every world edge as a classed line.
+    let out = clew(&["export", "m.ron", "--svg", "world"], dir.path());
+    assert!(out.status.success());
+    let world = std::fs::read_to_string(dir.path().join("world/frame-0001.svg")).unwrap();
+    let drawn = edge_lines(&world, "edge s").len() + edge_lines(&world, "edge u").len();
+    let m_world =
+        edge_lines(&last, "edge s").len() + last.matches("<path class=\"edge s\"").count();
+    assert_eq!(drawn, m_world, "every world edge as an edge line");
+}
+
+#[test]
+fn force_replaces_the_whole_frame_set() {
+    let dir = tempfile::tempdir().unwrap();
+    trace(dir.path(), "circumference", "c.ron");
+    let count = |d: &str| {
+        std::fs::read_dir(dir.path().join(d))
+            .unwrap()
+            .filter(|e| {
+                e.as_ref()
+                    .unwrap()
+                    .file_name()
+                    .to_string_lossy()
+                    .starts_with("frame-")
+            })
+            .count()
+    };
+    assert!(
+        clew(&["export", "c.ron", "--svg", "out"], dir.path())
+            .status
+            .success()
+    );
+    let all = count("out");
+    std::fs::write(dir.path().join("out/notes.txt"), "mine").unwrap();
+    std::fs::write(dir.path().join("out/frame-final.svg"), "mine").unwrap();
+    let out = clew(
+        &[
+            "export", "c.ron", "--svg", "out", "--every", "50", "--force",
+        ],
+        dir.path(),
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let file = clew::trace::read(&dir.path().join("c.ron")).unwrap();
+    let crossings = file.trace.events.iter().filter(|e| e.is_crossing()).count();
+    let expected = crossings / 50 + 1 + usize::from(!crossings.is_multiple_of(50));
+    assert!(expected < all, "{expected} frames now, {all} before");
+    // Only clew's own frames went: the new set and the files that are not frames.
+    assert_eq!(count("out"), expected + 1);
+    assert!(dir.path().join("out/notes.txt").exists());
+    assert!(dir.path().join("out/frame-final.svg").exists());
+    assert!(
+        !dir.path()
+            .join(format!("out/frame-{:04}.svg", expected + 1))
+            .exists()
+    );
+}

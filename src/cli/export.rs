@@ -4,7 +4,7 @@
 //! (`clew::tui::cast`), one frame per position, at fixed times.
 
 use super::{CliResult, Failure};
-use clap::Args;
+use clap::{Args, ValueEnum};
 use clew::tui::{App, Run};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -12,10 +12,15 @@ use std::time::Instant;
 #[derive(Args, Debug)]
 #[command(
     long_about = "Writes a saved trace as pictures. --svg DIR writes DIR/frame-0001.svg, … one frame \
-per augmentation (or, with --every N, at steps 0, N, 2N, … and the last step): the world with S, U, \
-the string, the robot, e and the test path, and a caption. --cast FILE writes an asciicast v2 \
-recording of the stepper playing the trace (the start, the same frames, then the end), half a second \
-a frame; `asciinema play FILE` plays it. Existing files are kept unless --force."
+per augmentation (or, with --every N, at steps 0, N, 2N, … and the last step), with a caption. \
+--view world (the default) draws the world with S, U, the string, the robot, e and the test path; \
+--view map draws the robot's own map S as the stepper's Tab view does, from the robot's knowledge \
+only (open doors as short stubs, e in red). Every straight edge is an SVG <line class=\"edge …\"> \
+(classes s, u, string, test, e; self-loops and parallel edges are <path>s), so a drawing can be \
+checked outside clew. --cast FILE writes an asciicast v2 recording of the stepper playing the trace \
+(the start, the same frames, then the end), half a second a frame; `asciinema play FILE` plays it. \
+Existing files are kept unless --force; with --force, --svg first removes the frames \
+(frame-NNNN.svg) of an earlier export in DIR, so none is left over."
 )]
 pub struct ExportArgs {
     /// A trace file (from `s` in the stepper or `clew run --trace-out`).
@@ -35,9 +40,20 @@ pub struct ExportArgs {
     /// The recording's terminal size, rows (at least 24).
     #[arg(long, default_value_t = 40, value_parser = clap::value_parser!(u16).range(24..=300))]
     pub height: u16,
+    /// What the SVG frames draw: the world, or the robot's own map.
+    #[arg(long, value_enum, default_value_t = View::World)]
+    pub view: View,
     /// Overwrite existing frames or recording.
     #[arg(long)]
     pub force: bool,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum View {
+    /// The world with S, U, the string and the robot.
+    World,
+    /// The robot's map S at the stepper's map layout.
+    Map,
 }
 
 /// Frames at most, so that `--every 1` on a huge trace fails fast instead
@@ -71,7 +87,7 @@ pub fn run(args: ExportArgs) -> CliResult {
             &scenario,
             choice.name(),
             &title,
-            args.force,
+            &args,
         )?;
         println!(
             "wrote {} SVG frames to {} in {:.0?}",
@@ -117,8 +133,9 @@ fn svg(
     scenario: &clew::scenario::Scenario,
     algorithm: &str,
     title: &str,
-    force: bool,
+    args: &ExportArgs,
 ) -> CliResult {
+    let (view, force) = (args.view, args.force);
     if dir.exists() && !dir.is_dir() {
         return Err(Failure::input(format!(
             "{}: is not a directory; --svg takes a directory",
@@ -138,17 +155,27 @@ fn svg(
     }
     std::fs::create_dir_all(dir)
         .map_err(|e| Failure::input(format!("{}: cannot create it: {e}", dir.display())))?;
+    if force {
+        remove_old_frames(dir)?;
+    }
     let world = &scenario.world;
     let positions = clew::layout::positions(world, scenario.positions.as_ref());
     let unit = clew::layout::typical_edge(world, &positions);
     // Stepping one state forward frame by frame: the state before each
     // frame's last event (for its caption), then that event.
     let mut before = timeline.at(0);
+    // The map view lays S out as the stepper does: once at the start, then
+    // once per augmentation, in order.
+    let mut layout = clew::layout::map::MapLayout::new();
+    let mut laid = timeline.at(0);
+    layout.update(&laid.map().rotation());
+    let augmentations: Vec<usize> = clew::export::frames(timeline, None);
+    let mut next = 0;
     for (name, &pos) in names.iter().zip(frames) {
         timeline.seek(&mut before, pos.saturating_sub(1));
         let mut obs = before.clone();
         timeline.seek(&mut obs, pos);
-        let text = clew::export::svg::frame(&clew::export::svg::Frame {
+        let frame = clew::export::svg::Frame {
             title,
             algorithm,
             timeline,
@@ -157,8 +184,40 @@ fn svg(
             before: (pos > 0).then_some(&before),
             positions: &positions,
             unit,
-        });
+        };
+        let text = match view {
+            View::World => clew::export::svg::frame(&frame),
+            View::Map => {
+                while next < augmentations.len() && augmentations[next] <= pos {
+                    timeline.seek(&mut laid, augmentations[next]);
+                    layout.update(&laid.map().rotation());
+                    next += 1;
+                }
+                clew::export::map::frame(&frame, &layout)
+            }
+        };
         clew::fsio::write_atomic(name, text.as_bytes(), force).map_err(Failure::input)?;
+    }
+    Ok(())
+}
+
+/// Removes the frames an earlier export left in `dir` (clew's own names,
+/// frame-NNNN.svg, only), so that a forced export leaves no stale frame.
+fn remove_old_frames(dir: &Path) -> CliResult {
+    let entries = std::fs::read_dir(dir)
+        .map_err(|e| Failure::input(format!("{}: cannot read it: {e}", dir.display())))?;
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let Some(name) = name.to_str() else { continue };
+        let digits = name
+            .strip_prefix("frame-")
+            .and_then(|r| r.strip_suffix(".svg"));
+        let ours = digits.is_some_and(|d| d.len() >= 4 && d.bytes().all(|b| b.is_ascii_digit()));
+        if ours && entry.file_type().is_ok_and(|t| t.is_file()) {
+            std::fs::remove_file(entry.path()).map_err(|e| {
+                Failure::input(format!("{}: cannot remove it: {e}", entry.path().display()))
+            })?;
+        }
     }
     Ok(())
 }

@@ -1,5 +1,6 @@
 //! Exports for teaching: SVG frames of a run (no terminal code here).
 
+pub mod map;
 pub mod svg;
 
 use crate::replay::Timeline;

@@ -2,23 +2,24 @@
 //! drawing positions with S, U, the string, the robot, e and the test path,
 //! and a caption (step, the event in words, costs). The colours follow the
 //! stepper's palette (`tui::style`): string magenta, e red, test blue,
-//! robot green, what is unknown grey.
+//! robot green, what is unknown grey. `super::map` draws the robot's own
+//! map instead.
 
 use crate::event::Intent;
 use crate::replay::{Observer, Timeline, narrate_for, reading};
 use std::fmt::Write;
 
-const WIDTH: f64 = 800.0;
-const PICTURE: f64 = 600.0;
-const CAPTION: f64 = 112.0;
+pub(super) const WIDTH: f64 = 800.0;
+pub(super) const PICTURE: f64 = 600.0;
+pub(super) const CAPTION: f64 = 112.0;
 const MARGIN: f64 = 30.0;
 
-const STRING: &str = "#c000c0";
-const EDGE_E: &str = "#d00000";
-const TEST: &str = "#0050e0";
-const ROBOT: &str = "#008000";
-const DIM: &str = "#a0a0a0";
-const INK: &str = "#303030";
+pub(super) const STRING: &str = "#c000c0";
+pub(super) const EDGE_E: &str = "#d00000";
+pub(super) const TEST: &str = "#0050e0";
+pub(super) const ROBOT: &str = "#008000";
+pub(super) const DIM: &str = "#a0a0a0";
+pub(super) const INK: &str = "#303030";
 
 /// What one frame shows.
 pub struct Frame<'a> {
@@ -56,16 +57,16 @@ pub fn escape(s: &str) -> String {
 }
 
 /// World coordinates to picture pixels, north up, aspect kept.
-struct Scale {
+pub(super) struct Scale {
+    pub(super) k: f64,
     x0: f64,
     y1: f64,
-    k: f64,
     dx: f64,
     dy: f64,
 }
 
 impl Scale {
-    fn new(pos: &[(f64, f64)], pad: f64) -> Scale {
+    pub(super) fn new(pos: &[(f64, f64)], pad: f64) -> Scale {
         let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
         for &(x, y) in pos {
             x0 = x0.min(x);
@@ -85,7 +86,7 @@ impl Scale {
         Scale { x0, y1, k, dx, dy }
     }
 
-    fn at(&self, p: (f64, f64)) -> (f64, f64) {
+    pub(super) fn at(&self, p: (f64, f64)) -> (f64, f64) {
         (
             self.dx + (p.0 - self.x0) * self.k,
             self.dy + (self.y1 - p.1) * self.k,
@@ -102,8 +103,9 @@ struct Pen<'a> {
 }
 
 impl Pen<'_> {
-    /// An edge between world vertices a and b (a self-loop when a == b).
-    fn edge(&mut self, a: usize, b: usize, colour: &str, width: f64, dashed: bool) {
+    /// An edge between world vertices a and b (a self-loop when a == b), a
+    /// `<line class="edge …">` so a drawing can be checked outside clew.
+    fn edge(&mut self, class: &str, a: usize, b: usize, colour: &str, width: f64, dashed: bool) {
         let dash = if dashed {
             " stroke-dasharray=\"6 5\""
         } else {
@@ -114,15 +116,14 @@ impl Pen<'_> {
             let r = self.loop_r;
             let _ = writeln!(
                 self.out,
-                "<circle cx=\"{x0:.1}\" cy=\"{:.1}\" r=\"{r:.1}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"{width}\"{dash}/>",
-                y0 - r
+                "<path class=\"edge {class}\" d=\"M {x0:.1} {y0:.1} a {r:.1} {r:.1} 0 1 1 0.1 0\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"{width}\"{dash}/>"
             );
             return;
         }
         let (x1, y1) = self.scale.at(self.pos[b]);
         let _ = writeln!(
             self.out,
-            "<line x1=\"{x0:.1}\" y1=\"{y0:.1}\" x2=\"{x1:.1}\" y2=\"{y1:.1}\" stroke=\"{colour}\" stroke-width=\"{width}\" stroke-linecap=\"round\"{dash}/>"
+            "<line class=\"edge {class}\" x1=\"{x0:.1}\" y1=\"{y0:.1}\" x2=\"{x1:.1}\" y2=\"{y1:.1}\" stroke=\"{colour}\" stroke-width=\"{width}\" stroke-linecap=\"round\"{dash}/>"
         );
     }
 
@@ -168,6 +169,7 @@ pub fn frame(f: &Frame) -> String {
     for (v, p, end) in world.edges() {
         let seen = explored[world.port_index(v, p)];
         pen.edge(
+            if seen { "s" } else { "u" },
             v,
             end.vertex,
             if seen { INK } else { DIM },
@@ -178,7 +180,7 @@ pub fn frame(f: &Frame) -> String {
     // The string under everything the robot does now.
     let string = body.string();
     for s in string.laid() {
-        pen.edge(s.from.0, s.to.0, STRING, 7.0, false);
+        pen.edge("string", s.from.0, s.to.0, STRING, 7.0, false);
     }
     if let Some((v, Some(port))) = string.tied() {
         let end = world.end(v, port);
@@ -196,13 +198,13 @@ pub fn frame(f: &Frame) -> String {
     // The test path: walked part solid.
     if let Some(t) = reading::test_path(f.algorithm, f.timeline, f.pos, obs) {
         for (a, b, walked) in reading::test_edges(obs, &t) {
-            pen.edge(a, b, TEST, 3.5, !walked);
+            pen.edge("test", a, b, TEST, 3.5, !walked);
         }
     }
     // The edge e under exploration.
     if let Some(e) = act.e {
         let (w, p) = obs.world_port(e.v as usize, e.door as usize);
-        pen.edge(w, world.end(w, p).vertex, EDGE_E, 3.5, false);
+        pen.edge("e", w, world.end(w, p).vertex, EDGE_E, 3.5, false);
     }
     // Vertices: in S filled, unknown hollow.
     let r = (f.unit * pen.scale.k * 0.12).clamp(2.5, 9.0);
@@ -246,7 +248,7 @@ pub fn frame(f: &Frame) -> String {
 }
 
 /// Four lines under the picture: step and title, the event, the costs, S and U.
-fn caption(out: &mut String, f: &Frame) {
+pub(super) fn caption(out: &mut String, f: &Frame) {
     let step = f.timeline.crossings_within(f.pos);
     let total = f.timeline.crossing_count();
     let event = match f.pos.checked_sub(1) {

@@ -17,11 +17,10 @@ use std::f64::consts::{PI, TAU};
 pub fn corner_angles(rot: &Rotation, faces: &Faces, outer: Option<usize>) -> Vec<f64> {
     let n = rot.len();
     let corners = faces.face.len();
-    // In a complete map one face is the outside; the longest looks most like it.
     let mut target = vec![0.0; corners];
     let mut weight = vec![0.0; corners];
-    for v in 0..n {
-        let d = rot[v].len();
+    for (v, doors) in rot.iter().enumerate() {
+        let d = doors.len();
         let mut fixed = 0.0;
         let mut free = 0;
         for i in 0..d {
@@ -55,9 +54,9 @@ pub fn corner_angles(rot: &Rotation, faces: &Faces, outer: Option<usize>) -> Vec
     let mut rhs: Vec<f64> = vec![TAU; n];
     // In a complete map the outer face's sum follows from the others.
     let complete = !faces.open.iter().any(|&o| o);
-    for f in 0..faces.count() {
+    for (f, row) in row_of_face.iter_mut().enumerate() {
         if !faces.open[f] && (Some(f) != outer || !complete) {
-            row_of_face[f] = rows;
+            *row = rows;
             rows += 1;
             let turn = if Some(f) == outer { 2.0 } else { -2.0 };
             rhs.push((faces.len[f] as f64 + turn) * PI);
@@ -102,13 +101,7 @@ pub fn corner_angles(rot: &Rotation, faces: &Faces, outer: Option<usize>) -> Vec
     for r in 0..rows {
         b[r] = if active[r] { rhs[r] - b[r] } else { 0.0 };
     }
-    let mut diag = vec![1.0; rows];
-    for d in diag.iter_mut().take(n) {
-        *d = 0.0;
-    }
-    for r in n..rows {
-        diag[r] = 0.0;
-    }
+    let mut diag = vec![0.0; rows];
     for c in 0..corners {
         diag[vertex_of[c]] += 1.0 / weight[c];
         let r = row_of_face[faces.face[c]];

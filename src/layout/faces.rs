@@ -236,8 +236,8 @@ mod tests {
                 rot[v].iter().position(|d| d.unwrap().0 == w).unwrap()
             };
             let copy = rot.clone();
-            for v in 0..4 {
-                for d in rot[v].iter_mut() {
+            for (v, doors) in rot.iter_mut().enumerate() {
+                for d in doors.iter_mut() {
                     let w = d.unwrap().0;
                     *d = Some((w, pos(&copy, w, v)));
                 }

@@ -191,9 +191,9 @@ fn relax(pos: &mut Vec<P>, ideal: &[P], shape: &Shape) {
     let n = ideal.len();
     for _ in 0..SWEEPS {
         let mut moved = false;
-        for v in 0..n {
+        for (v, &goal) in ideal.iter().enumerate() {
             let at = mover.pos[v];
-            if plane::dist(at, ideal[v]) < 1e-3 {
+            if plane::dist(at, goal) < 1e-3 {
                 continue;
             }
             let mut f = 1.0;
@@ -337,8 +337,8 @@ fn extends(old: &Rotation, new: &Rotation) -> bool {
 /// pairs of edges (not sharing an endpoint) whose segments properly cross.
 pub fn crossings(rot: &Rotation, pos: &[(f64, f64)]) -> usize {
     let mut edges = Vec::new();
-    for v in 0..rot.len() {
-        for (i, d) in rot[v].iter().enumerate() {
+    for (v, doors) in rot.iter().enumerate() {
+        for (i, d) in doors.iter().enumerate() {
             if let Some((w, j)) = *d
                 && w != v
                 && (v, i) < (w, j)

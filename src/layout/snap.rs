@@ -29,8 +29,8 @@ pub fn snap(
     // The outer face is held to its sum too: without it nothing would
     // straighten a lattice's rim.
     let slack: Vec<bool> = faces.open.clone();
-    for f in 0..nf {
-        if !slack[f] && Some(f) != outer && (faces.len[f] < 4 || faces.len[f] % 2 == 1) {
+    for (f, &s) in slack.iter().enumerate() {
+        if !s && Some(f) != outer && (faces.len[f] < 4 || faces.len[f] % 2 == 1) {
             return None;
         }
     }
@@ -44,10 +44,7 @@ pub fn snap(
     let mut x: Vec<i32> = (0..corners)
         .map(|c| (units[c].round() as i32).clamp(1, top[c]))
         .collect();
-    let mut excess = vec![0i32; n + nf];
-    for v in 0..n {
-        excess[v] = -4;
-    }
+    let mut excess = vec![-4i32; n + nf];
     for f in 0..nf {
         let turn = if Some(f) == outer { 4 } else { -4 };
         excess[n + f] = -(2 * faces.len[f] as i32 + turn);
@@ -84,7 +81,7 @@ pub fn snap(
             }
             let depth = path_len(node, s, &via, &vertex_of, faces, n);
             // Along the path the changes alternate, starting against the excess.
-            let lower = (depth % 2 == 0) == (sign > 0);
+            let lower = depth.is_multiple_of(2) == (sign > 0);
             if node != s
                 && (is_slack(node) || excess[node] * if depth % 2 == 1 { sign } else { -sign } > 0)
             {
@@ -119,7 +116,7 @@ pub fn snap(
         let mut k = depth;
         while node != s {
             let c = via[node];
-            let lower = ((k - 1) % 2 == 0) == (sign > 0);
+            let lower = (k - 1).is_multiple_of(2) == (sign > 0);
             let change = if lower { -1 } else { 1 };
             x[c] += change;
             excess[vertex_of[c]] += change;
@@ -193,8 +190,8 @@ mod tests {
             .map(|&v| rot[v].iter().map(|d| d.map(|(w, j)| (new(w), j))).collect())
             .collect();
         let copy = rot.clone();
-        for v in 0..keep.len() {
-            for d in rot[v].iter_mut() {
+        for (v, doors) in rot.iter_mut().enumerate() {
+            for d in doors.iter_mut() {
                 let w = d.unwrap().0;
                 let j = copy[w].iter().position(|x| x.unwrap().0 == v).unwrap();
                 *d = Some((w, j));
