@@ -528,8 +528,8 @@ fn control_characters_in_names_are_shown_not_obeyed() {
                 out.stdout
             );
         }
-        let names_it = !matches!(args[..2], ["trace", "at"] | ["verify", _])
-            && !(args[1] == "export" && args.contains(&"--json"));
+        let names_it = !(matches!(args[..2], ["trace", "at"] | ["verify", _])
+            || args[1] == "export" && args.contains(&"--json"));
         assert!(
             !names_it || out.stdout.contains("PWNED"),
             "{args:?}: {}",

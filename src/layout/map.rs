@@ -11,7 +11,11 @@
 
 use super::angles::{corner_angles, door_directions, fit_positions};
 use super::faces::Faces;
+use super::mover::Mover;
 use super::plane::{self, P};
+use super::shape::Shape;
+use super::snap::snap;
+use super::tutte::tutte;
 use std::f64::consts::TAU;
 
 /// One vertex's doors in the robot's clockwise order: Some((w, j)) = this
@@ -22,7 +26,7 @@ pub type Rotation = Vec<Vec<Option<(usize, usize)>>>;
 /// A stub's length, in edge lengths.
 const STUB: f64 = 0.3;
 /// Sweeps of the pull towards the ideal drawing per update.
-const SWEEPS: usize = 12;
+const SWEEPS: usize = 6;
 
 /// Incremental layout state: the last map and its drawing.
 #[derive(Clone, Debug, Default)]
@@ -31,35 +35,9 @@ pub struct MapLayout {
     pos: Vec<P>,
     /// The direction of every door in the drawing (radians, x east, y north).
     dir: Vec<Vec<f64>>,
-}
-
-/// The map as plain edge lists: each edge between two vertices once, and
-/// around each vertex its distinct neighbours in clockwise order.
-struct Shape {
-    edges: Vec<(usize, usize)>,
-    order: Vec<Vec<usize>>,
-}
-
-impl Shape {
-    fn of(rot: &Rotation) -> Shape {
-        let mut edges = Vec::new();
-        let mut order = vec![Vec::new(); rot.len()];
-        for v in 0..rot.len() {
-            for (i, d) in rot[v].iter().enumerate() {
-                if let Some((w, j)) = *d
-                    && w != v
-                {
-                    if !order[v].contains(&w) {
-                        order[v].push(w);
-                    }
-                    if (v, i) < (w, j) && !edges.contains(&(v.min(w), v.max(w))) {
-                        edges.push((v.min(w), v.max(w)));
-                    }
-                }
-            }
-        }
-        Shape { edges, order }
-    }
+    /// The last right-angle corners that made an exact grid: the next
+    /// rounding keeps to them, so guesses at the frontier do not flip.
+    right: Vec<f64>,
 }
 
 impl MapLayout {
@@ -76,15 +54,39 @@ impl MapLayout {
             *self = MapLayout::new();
         }
         let faces = Faces::trace(rot);
-        let theta = corner_angles(rot, &faces);
-        let turtle = door_directions(rot, &faces, &theta);
-        let ideal = fit_positions(rot, &turtle);
         let shape = Shape::of(rot);
         let planar = super::faces::genus(rot) == 0;
-        self.pos = if !planar || plane::acceptable(&shape.edges, &shape.order, &ideal) {
+        let outer = faces.outer(&self.pos);
+        let smooth = corner_angles(rot, &faces, outer);
+        let mut prior = smooth.clone();
+        prior[..self.right.len()].copy_from_slice(&self.right);
+        // Right angles first (a lattice piece as an exact grid), else the
+        // smooth angles.
+        let mut tries = Vec::new();
+        let snapped = snap(rot, &faces, outer, &prior);
+        if let Some(right) = snapped {
+            let turtle = door_directions(rot, &faces, &right);
+            let ideal = fit_positions(rot, &turtle);
+            if unit_edges(&shape.edges, &ideal) {
+                self.right = right.clone();
+                tries.push((right, turtle, ideal));
+            }
+        }
+        let turtle = door_directions(rot, &faces, &smooth);
+        let ideal = fit_positions(rot, &turtle);
+        tries.push((smooth, turtle, ideal));
+        let clean = tries
+            .iter()
+            .position(|t| !planar || plane::acceptable(&shape.edges, &shape.order, &t.2));
+        let (theta, turtle, ideal) = tries.swap_remove(clean.unwrap_or(0));
+        let clean = clean.is_some();
+        self.pos = if clean {
             ideal
         } else {
-            match self.extend(rot, &shape, &faces, &theta, &turtle) {
+            let start = self
+                .extend(rot, &shape, &faces, &theta, &turtle)
+                .or_else(|| tutte(rot.len(), &shape, rot, &ideal));
+            match start {
                 Some(mut pos) => {
                     relax(&mut pos, &ideal, &shape);
                     pos
@@ -163,43 +165,44 @@ impl MapLayout {
     }
 }
 
-/// Whether a new leaf at p on an edge from v touches nothing drawn.
+/// Whether a new leaf at p on an edge from v touches nothing drawn; near
+/// things already crowding v it only keeps half their distance from v.
 fn clear_leaf(v: usize, p: P, pos: &[P], edges: &[(usize, usize)]) -> bool {
     let q = pos[v];
-    pos.iter().enumerate().all(|(x, &r)| {
-        plane::dist(p, r) >= plane::APART / 2.0
-            && (x == v || plane::seg_dist(r, q, p) >= plane::CLEAR)
-    }) && edges.iter().all(|&(a, b)| {
-        a == v
-            || b == v
-            || (!plane::cross(q, p, pos[a], pos[b])
-                && plane::seg_dist(p, pos[a], pos[b]) >= plane::CLEAR)
-    })
+    let vertices = pos.iter().enumerate().all(|(x, &r)| {
+        let room = plane::dist(q, r) / 2.0;
+        x == v
+            || (plane::dist(p, r) >= room.min(plane::APART / 2.0)
+                && plane::seg_dist(r, q, p) >= room.min(plane::CLEAR))
+    });
+    vertices
+        && edges.iter().all(|&(a, b)| {
+            let room = plane::seg_dist(q, pos[a], pos[b]) / 2.0;
+            a == v
+                || b == v
+                || (!plane::cross(q, p, pos[a], pos[b])
+                    && plane::seg_dist(p, pos[a], pos[b]) >= room.min(plane::CLEAR))
+        })
 }
 
 /// Pulls each vertex towards its ideal place, as far as a safe move goes.
-fn relax(pos: &mut [P], ideal: &[P], shape: &Shape) {
-    let n = pos.len();
-    let mut adj = vec![Vec::new(); n];
-    for &(a, b) in &shape.edges {
-        adj[a].push(b);
-        adj[b].push(a);
-    }
+fn relax(pos: &mut Vec<P>, ideal: &[P], shape: &Shape) {
+    let mut mover = Mover::new(std::mem::take(pos), &shape.edges);
+    let n = ideal.len();
     for _ in 0..SWEEPS {
         let mut moved = false;
-        for v in 0..n {
-            let gap = plane::dist(pos[v], ideal[v]);
-            if gap < 1e-9 {
+        for (v, &goal) in ideal.iter().enumerate() {
+            let at = mover.pos[v];
+            if plane::dist(at, goal) < 1e-3 {
                 continue;
             }
             let mut f = 1.0;
             for _ in 0..4 {
                 let to = (
-                    pos[v].0 + f * (ideal[v].0 - pos[v].0),
-                    pos[v].1 + f * (ideal[v].1 - pos[v].1),
+                    at.0 + f * (ideal[v].0 - at.0),
+                    at.1 + f * (ideal[v].1 - at.1),
                 );
-                if plane::safe_move(v, to, pos, &adj, &shape.edges) {
-                    pos[v] = to;
+                if mover.try_move(v, to) {
                     moved = true;
                     break;
                 }
@@ -210,6 +213,40 @@ fn relax(pos: &mut [P], ideal: &[P], shape: &Shape) {
             break;
         }
     }
+    // Where the ideal itself is crowded, push crowded vertices apart.
+    for _ in 0..SWEEPS / 2 {
+        let mut moved = false;
+        for v in 0..n {
+            let at = mover.pos[v];
+            let near = mover
+                .near_vertices(at, at, plane::APART)
+                .into_iter()
+                .filter(|&u| u != v)
+                .map(|u| (plane::dist(at, mover.pos[u]), u))
+                .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            if let Some((d, u)) = near
+                && d < plane::APART
+            {
+                let away = if d > 1e-9 {
+                    ((at.0 - mover.pos[u].0) / d, (at.1 - mover.pos[u].1) / d)
+                } else {
+                    (1.0, 0.0)
+                };
+                let push = (plane::APART - d) * 0.6 + 0.01;
+                for f in [1.0, 0.5, 0.25] {
+                    let to = (at.0 + f * push * away.0, at.1 + f * push * away.1);
+                    if mover.try_move(v, to) {
+                        moved = true;
+                        break;
+                    }
+                }
+            }
+        }
+        if !moved {
+            break;
+        }
+    }
+    *pos = mover.pos;
 }
 
 /// Door directions of v in a drawing where vertices below `placed` have
@@ -280,6 +317,13 @@ fn drawn_directions(
     out
 }
 
+/// Whether every edge has length 1: the angles closed up exactly.
+fn unit_edges(edges: &[(usize, usize)], pos: &[P]) -> bool {
+    edges
+        .iter()
+        .all(|&(a, b)| (plane::dist(pos[a], pos[b]) - 1.0).abs() < 1e-6)
+}
+
 /// Whether `new` only adds to `old`: the same doors, joined doors unchanged.
 fn extends(old: &Rotation, new: &Rotation) -> bool {
     old.len() <= new.len()
@@ -293,8 +337,8 @@ fn extends(old: &Rotation, new: &Rotation) -> bool {
 /// pairs of edges (not sharing an endpoint) whose segments properly cross.
 pub fn crossings(rot: &Rotation, pos: &[(f64, f64)]) -> usize {
     let mut edges = Vec::new();
-    for v in 0..rot.len() {
-        for (i, d) in rot[v].iter().enumerate() {
+    for (v, doors) in rot.iter().enumerate() {
+        for (i, d) in doors.iter().enumerate() {
             if let Some((w, j)) = *d
                 && w != v
                 && (v, i) < (w, j)
@@ -310,4 +354,32 @@ pub fn crossings(rot: &Rotation, pos: &[(f64, f64)]) -> usize {
 /// pendant stubs), 0 = planar.
 pub fn genus(rot: &Rotation) -> usize {
     super::faces::genus(rot)
+}
+
+/// A turn of the picture that lays its edges along the axes as far as they
+/// go (their mean direction modulo a right angle), so that a lattice the
+/// layout drew as a diamond stands square (the stepper then draws it on the
+/// character grid). The stepper and the SVG export both draw through it.
+/// Coordinates are rounded to a millionth so that float noise does not keep
+/// a grid off the grid.
+pub fn square_up(rot: &Rotation, pos: &[(f64, f64)]) -> impl Fn((f64, f64)) -> (f64, f64) + use<> {
+    let (mut s, mut c) = (0.0, 0.0);
+    for (v, doors) in rot.iter().enumerate() {
+        for &(w, _) in doors.iter().flatten() {
+            let (dx, dy) = (pos[w].0 - pos[v].0, pos[w].1 - pos[v].1);
+            if dx * dx + dy * dy > 1e-12 {
+                let a = 4.0 * dy.atan2(dx);
+                s += a.sin();
+                c += a.cos();
+            }
+        }
+    }
+    let phi = if s * s + c * c > 1e-12 {
+        -s.atan2(c) / 4.0
+    } else {
+        0.0
+    };
+    let (sin, cos) = phi.sin_cos();
+    let round = |x: f64| (x * 1e6).round() / 1e6 + 0.0;
+    move |(x, y): (f64, f64)| (round(x * cos - y * sin), round(x * sin + y * cos))
 }

@@ -5,7 +5,7 @@
 //! on how the user stepped through it, so a step always looks the same.
 
 use crate::event::Event;
-use crate::layout::map::{MapLayout, Rotation};
+use crate::layout::map::{MapLayout, Rotation, square_up};
 use crate::replay::Timeline;
 use std::rc::Rc;
 
@@ -136,31 +136,4 @@ impl MapView {
                 .collect(),
         }));
     }
-}
-
-/// A turn of the picture that lays its edges along the axes as far as they
-/// go (their mean direction modulo a right angle), so that a lattice the
-/// layout drew as a diamond stands square and goes on the character grid.
-/// Coordinates are rounded to a millionth so that float noise does not keep
-/// a grid off the grid.
-fn square_up(rot: &Rotation, pos: &[P]) -> impl Fn(P) -> P {
-    let (mut s, mut c) = (0.0, 0.0);
-    for (v, doors) in rot.iter().enumerate() {
-        for &(w, _) in doors.iter().flatten() {
-            let (dx, dy) = (pos[w].0 - pos[v].0, pos[w].1 - pos[v].1);
-            if dx * dx + dy * dy > 1e-12 {
-                let a = 4.0 * dy.atan2(dx);
-                s += a.sin();
-                c += a.cos();
-            }
-        }
-    }
-    let phi = if s * s + c * c > 1e-12 {
-        -s.atan2(c) / 4.0
-    } else {
-        0.0
-    };
-    let (sin, cos) = phi.sin_cos();
-    let round = |x: f64| (x * 1e6).round() / 1e6 + 0.0;
-    move |(x, y): P| (round(x * cos - y * sin), round(x * sin + y * cos))
 }
