@@ -72,12 +72,17 @@ impl MapLayout {
                 tries.push((right, turtle, ideal));
             }
         }
-        let turtle = door_directions(rot, &faces, &smooth);
-        let ideal = fit_positions(rot, &turtle);
-        tries.push((smooth, turtle, ideal));
-        let clean = tries
-            .iter()
-            .position(|t| !planar || plane::acceptable(&shape.edges, &shape.order, &t.2));
+        let ok = |t: &(Vec<f64>, Vec<Vec<f64>>, Vec<P>)| {
+            !planar || plane::acceptable(&shape.edges, &shape.order, &t.2)
+        };
+        // The smooth drawing only when the grid one will not do.
+        let mut clean = tries.first().is_some_and(ok).then_some(0);
+        if clean.is_none() {
+            let turtle = door_directions(rot, &faces, &smooth);
+            let ideal = fit_positions(rot, &turtle);
+            tries.push((smooth, turtle, ideal));
+            clean = ok(tries.last().unwrap()).then_some(tries.len() - 1);
+        }
         let (theta, turtle, ideal) = tries.swap_remove(clean.unwrap_or(0));
         let clean = clean.is_some();
         self.pos = if clean {
