@@ -139,6 +139,7 @@ pub fn run_in_terminal(app: &mut impl Screen) -> Result<(), LoopError> {
     // Caught before the terminal changes, so no moment leaves it broken.
     let signals = Catch::new()?;
     let mut terminal = ratatui::try_init()?;
+    exit_when_hung_up();
     let _restore = Restore;
     // The wheel, clicks and drags; every one of them has a key as well.
     ratatui::crossterm::execute!(std::io::stdout(), event::EnableMouseCapture)?;
@@ -174,4 +175,26 @@ pub fn interrupted(e: &LoopError) -> Option<Interrupted> {
         .get_ref()?
         .downcast_ref::<Interrupted>()
         .copied()
+}
+
+/// Ends the process (exit 129, as a hang-up would) once the terminal on
+/// standard input is gone: a closed terminal reads as endless end-of-file,
+/// on which crossterm's event reading spins for ever and the main loop never
+/// gets to see the SIGHUP. There is no terminal left to restore then.
+fn exit_when_hung_up() {
+    std::thread::spawn(|| {
+        loop {
+            // No events asked for: poll reports only a hang-up or an error.
+            let mut fd = libc::pollfd {
+                fd: 0,
+                events: 0,
+                revents: 0,
+            };
+            // SAFETY: one valid pollfd; poll only writes its `revents`.
+            let n = unsafe { libc::poll(&mut fd, 1, 500) };
+            if n > 0 && fd.revents & (libc::POLLHUP | libc::POLLERR | libc::POLLNVAL) != 0 {
+                std::process::exit(129);
+            }
+        }
+    });
 }
