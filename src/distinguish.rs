@@ -137,7 +137,10 @@ impl Verdict {
 /// A start that does not exist in its world.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum StartError {
-    #[error("world {world} has no vertex {vertex} (it has {n} vertices, 0..{n})")]
+    #[error(
+        "world {world} has no vertex {vertex} (it has {n} vertices: use 0 to {})",
+        n.saturating_sub(1)
+    )]
     NoVertex {
         world: char,
         vertex: usize,
@@ -145,7 +148,8 @@ pub enum StartError {
     },
     #[error(
         "vertex {vertex} of world {world} has degree {degree}, so it has no port {port} \
-         (ports 0..{degree})"
+         (use 0 to {})",
+        degree.saturating_sub(1)
     )]
     NoPort {
         world: char,

@@ -126,25 +126,52 @@ fn check_target(path: &Path, force: bool) -> Result<&Path, String> {
             ));
         }
         Ok(_) => {}
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+        // A file where a directory should be: said plainly below.
+        Err(e)
+            if matches!(
+                e.kind(),
+                std::io::ErrorKind::NotFound | std::io::ErrorKind::NotADirectory
+            ) => {}
         Err(e) => return Err(format!("{shown}: cannot use this path: {e}")),
     }
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
     };
-    if !dir.is_dir() {
+    // One rule for every output, file or directory: missing directories are
+    // made when the file is written. Until then the nearest one that exists
+    // must be a directory that takes new entries.
+    let mut existing = dir;
+    while !existing.exists() {
+        match existing.parent() {
+            Some(p) if !p.as_os_str().is_empty() => existing = p,
+            _ => {
+                existing = Path::new(".");
+                break;
+            }
+        }
+    }
+    if !existing.is_dir() {
         return Err(format!(
-            "{shown}: directory {} does not exist; create it first",
-            crate::text::path(dir)
+            "{shown}: {} is not a directory; give a path through directories",
+            crate::text::path(existing)
         ));
     }
     Ok(dir)
 }
 
+/// The nearest directory at or above `dir` that exists: where a probe can
+/// tell whether the missing ones below it can be made.
+fn nearest_existing(dir: &Path) -> &Path {
+    dir.ancestors()
+        .find(|a| !a.as_os_str().is_empty() && a.is_dir())
+        .unwrap_or(Path::new("."))
+}
+
 /// Whether `dir` takes new files. Permission bits do not tell (root,
 /// read-only mounts, ACLs): try.
 fn probe(dir: &Path, path: &Path) -> Result<(), String> {
+    let dir = nearest_existing(dir);
     let probe = temp_name(dir, path);
     match std::fs::File::create_new(&probe) {
         Ok(_) => {
@@ -276,6 +303,7 @@ pub fn write_set(
     for ((path, bytes), dir) in files.iter().zip(&dirs) {
         let tmp = temp_name(dir, path);
         let written = (|| -> std::io::Result<()> {
+            std::fs::create_dir_all(dir)?;
             let mut file = std::fs::File::create_new(&tmp)?;
             file.write_all(bytes)?;
             if durability == Durability::EachFile {
@@ -428,11 +456,17 @@ mod tests {
     }
 
     #[test]
-    fn missing_directory_is_a_clear_error() {
+    fn missing_directories_are_made_and_a_file_in_the_way_is_a_clear_error() {
         let dir = tempfile::tempdir().unwrap();
         let p = dir.path().join("no/such/a.txt");
-        let err = write_atomic(&p, b"x", false).unwrap_err();
-        assert!(err.message.contains("does not exist"), "{err}");
+        check_writable(&p, false).unwrap();
+        assert!(!dir.path().join("no").exists(), "a check makes nothing");
+        write_atomic(&p, b"x", false).unwrap();
+        assert_eq!(std::fs::read(&p).unwrap(), b"x");
+        let file = dir.path().join("f");
+        std::fs::write(&file, b"").unwrap();
+        let err = write_atomic(&file.join("a.txt"), b"x", false).unwrap_err();
+        assert!(err.message.contains("is not a directory"), "{err}");
         let err = write_atomic(dir.path(), b"x", true).unwrap_err();
         assert!(err.message.contains("directory"), "{err}");
     }

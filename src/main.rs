@@ -31,7 +31,15 @@ macro_rules! eprintln {
 mod cli;
 
 fn main() -> ExitCode {
-    let cli = cli::Cli::parse();
+    // Lossy: a non-UTF-8 argument must not panic here; clap reports it.
+    let args: Vec<String> = std::env::args_os()
+        .map(|a| a.to_string_lossy().into_owned())
+        .collect();
+    let cli = match cli::Cli::try_parse() {
+        Ok(cli) => cli,
+        // Help and --version exit 0 here too; usage errors exit 2.
+        Err(e) => cli::suggest::with_suggestion(e, &args).exit(),
+    };
     let result = cli::main(cli);
     cli::out::flush();
     match result {

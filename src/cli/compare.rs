@@ -20,8 +20,9 @@ pub struct CompareArgs {
     /// e.g. bounded with two lengths).
     #[arg(long, required = true, num_args = 1)]
     pub algo: Vec<String>,
-    /// String lengths for the algorithms that take one (`bounded`), in the
-    /// order of those algorithms; a single --length serves both.
+    /// String lengths for the algorithms that take one (bounded, bounded+,
+    /// bounded-unknown), in the order of those algorithms; a single
+    /// --length serves both.
     #[arg(long)]
     pub length: Vec<u32>,
     /// Stop each run after this many crossings.

@@ -72,7 +72,9 @@ pub struct ExperimentArgs {
     /// fig5 lattice side [default: 20; --quick: 8].
     #[arg(long)]
     fig5_size: Option<usize>,
-    /// Only these Figure 4 algorithms (comma-separated).
+    /// Only these Figure 4 series (comma-separated): fixed-epsilon,
+    /// movable-epsilon, circumference, knots-door, knots-vertex, and the
+    /// pebbles marker and fixed-marker.
     #[arg(long, value_delimiter = ',')]
     algorithms: Option<Vec<String>>,
     /// Fail a run that needs more crossings than this.

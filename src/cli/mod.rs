@@ -9,6 +9,7 @@ pub mod out;
 mod run;
 mod scenario;
 mod step;
+pub mod suggest;
 mod trace;
 
 use clap::{Parser, Subcommand};
@@ -112,4 +113,13 @@ pub fn main(cli: Cli) -> CliResult {
         Some(Command::Compare(args)) => compare::run(args),
         None => step::default(),
     }
+}
+
+/// Confirms on stderr that an output file is in place, so that stdout stays
+/// the data and a user still sees where the file went.
+fn wrote(path: &std::path::Path, what: &str) {
+    let size = std::fs::metadata(path)
+        .map(|m| format!(" ({})", clew::fsio::size(m.len())))
+        .unwrap_or_default();
+    eprintln!("clew: wrote {what} to {}{size}", clew::text::path(path));
 }

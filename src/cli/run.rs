@@ -22,7 +22,8 @@ pub struct RunArgs {
     /// The algorithm (see `clew algos`).
     #[arg(long)]
     pub algo: String,
-    /// The string length in edges, for `bounded`.
+    /// The string length l in edges, for the algorithms that take one:
+    /// bounded, bounded+ and bounded-unknown (`clew algos` marks them).
     #[arg(long)]
     pub length: Option<u32>,
     /// Print one JSON object instead of the table.
@@ -78,7 +79,9 @@ pub fn run(args: RunArgs) -> CliResult {
             events,
             &outcome,
         );
+        let events = trace.events.len();
         clew::trace::save_checked(out, &trace, args.force).map_err(Failure::write)?;
+        super::wrote(out, &format!("{events} events"));
     }
     if args.json {
         println!("{}", json(&scenario.spec.name, &choice, &outcome));
@@ -87,6 +90,7 @@ pub fn run(args: RunArgs) -> CliResult {
     }
     if let (Some(out), Some(map)) = (&args.map_out, &outcome.map) {
         write_atomic(out, &Exchange::from_map(map).to_json(), args.force)?;
+        super::wrote(out, "the map");
     }
     if args.map_out.is_some() && outcome.map.is_none() {
         eprintln!("clew: no map to write: --map-out left untouched");

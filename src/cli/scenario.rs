@@ -166,7 +166,9 @@ fn load(file: &Path) -> Result<Scenario, Failure> {
 fn emit(text: &str, out: Option<&Path>, force: bool) -> CliResult {
     match out {
         Some(path) => {
-            clew::fsio::write_atomic(path, text.as_bytes(), force).map_err(Failure::write)
+            clew::fsio::write_atomic(path, text.as_bytes(), force).map_err(Failure::write)?;
+            super::wrote(path, "the scenario");
+            Ok(())
         }
         None => {
             super::out::data(text.as_bytes());

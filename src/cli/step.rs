@@ -22,7 +22,8 @@ pub struct StepArgs {
     /// The algorithm (default: movable-epsilon where available).
     #[arg(long)]
     pub algo: Option<String>,
-    /// The string length l in edges, for `bounded`.
+    /// The string length l in edges, for the algorithms that take one:
+    /// bounded, bounded+ and bounded-unknown (`clew algos` marks them).
     #[arg(long)]
     pub length: Option<u32>,
     /// Stop the run after this many crossings.

@@ -261,12 +261,12 @@ impl Compare {
 
     fn csv(&self) -> String {
         let mut s = String::from(
-            "series,scenario,rows,cols,holes,seed,length,n,m,paper,improved,paper_total,improved_total,ratio\n",
+            "series,scenario,rows,cols,holes,seed,length,n,m,paper,improved,paper_total,improved_total,ratio,paper_correct,improved_correct\n",
         );
         for p in &self.pairs {
             let r = &p.paper_row;
             s.push_str(&format!(
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{:.4}\n",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{:.4},{},{}\n",
                 p.series,
                 r.scenario,
                 r.rows,
@@ -280,7 +280,9 @@ impl Compare {
                 p.improved,
                 r.total(),
                 p.improved_row.total(),
-                p.ratio()
+                p.ratio(),
+                r.correct,
+                p.improved_row.correct
             ));
         }
         s

@@ -39,7 +39,7 @@ pub struct Level {
 pub struct Fig4 {
     pub holed: bool,
     pub algorithms: Vec<&'static str>,
-    /// The pebble series (none when `--algorithms` picks the strings).
+    /// The pebble series (those `--algorithms` names, when it is given).
     pub pebbles: Vec<&'static str>,
     pub rows: Vec<Row>,
 }
@@ -89,11 +89,15 @@ pub fn run(cfg: &Config, holed: bool, progress: OnProgress) -> Result<Fig4, Erro
             });
         }
     }
-    let pebbles: Vec<&'static str> = if cfg.algorithms.is_none() {
-        PEBBLES.to_vec()
-    } else {
-        Vec::new()
-    };
+    let pebbles: Vec<&'static str> = PEBBLES
+        .iter()
+        .copied()
+        .filter(|a| {
+            cfg.algorithms
+                .as_ref()
+                .is_none_or(|list| list.iter().any(|n| n == a))
+        })
+        .collect();
     for &a in &pebbles {
         let choice = choose(which, a, None)?;
         for w in 0..lattices.len() {

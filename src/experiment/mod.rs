@@ -160,11 +160,12 @@ impl Config {
         if let Some(names) = &self.algorithms
             && let Some(bad) = names
                 .iter()
-                .find(|n| !FIG4_ALGORITHMS.contains(&n.as_str()))
+                .find(|n| !FIG4_ALGORITHMS.contains(&n.as_str()) && !PEBBLES.contains(&n.as_str()))
         {
             return Err(format!(
-                "`{bad}` is not a Figure 4 algorithm; choose from {}",
-                FIG4_ALGORITHMS.join(", ")
+                "`{bad}` is not a Figure 4 algorithm; choose from {}, {}",
+                FIG4_ALGORITHMS.join(", "),
+                PEBBLES.join(", ")
             ));
         }
         Ok(())

@@ -2,7 +2,7 @@
 //! correctly: trees, self-loops, parallel edges, a single vertex, random
 //! rotations, random starts and start references.
 
-mod algo_short_support;
+use crate::algo_short_support;
 
 use algo_short_support::{choices, world};
 use clew::body::{Halt, NullSink};

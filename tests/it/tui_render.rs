@@ -1,8 +1,7 @@
 //! Snapshot tests: key states of the stepper rendered without a terminal, at
 //! 120 × 40. Runs are fixed small scenarios, so every screen is deterministic.
 
-#[path = "tui_common/mod.rs"]
-mod common;
+use crate::tui_common as common;
 
 use clew::event::Event;
 use clew::tui::{Action, App, render_text};

@@ -5,7 +5,7 @@
 //! tells a vertex pebble's robot which door it came back by; neither ever
 //! returns a wrong map; the ε strings, which also name a door, beat both.
 
-mod common;
+use crate::common;
 
 use clew::body::Halt;
 use clew::distinguish::start_doors_alike;

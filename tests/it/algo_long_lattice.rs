@@ -3,7 +3,7 @@
 //! (Table I: O(mn) against O(m)). And knots-vertex, where a plain knot cannot
 //! tell two doors apart, says so instead of returning a wrong map.
 
-mod common;
+use crate::common;
 
 use clew::body::Halt;
 use clew::scenario::Holes;

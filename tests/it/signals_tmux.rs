@@ -3,60 +3,8 @@
 //! mode and echo on, the alternate screen off, the cursor shown) and exit
 //! 128 + the signal's number; Ctrl-C counts as SIGINT (130).
 
-use std::path::Path;
+use crate::tmux::{BIN, Session};
 use std::process::Command;
-use std::time::{Duration, Instant};
-
-const BIN: &str = env!("CARGO_BIN_EXE_clew");
-
-/// A tmux session that is killed however the test ends.
-struct Session(String);
-
-impl Session {
-    fn start(tag: &str, command: &str) -> Session {
-        let name = format!("harden-{tag}-{}", std::process::id());
-        let status = Command::new("tmux")
-            .args(["new-session", "-d", "-s", &name, "-x", "120", "-y", "40"])
-            .arg("-c")
-            .arg(Path::new(env!("CARGO_MANIFEST_DIR")))
-            .arg(command)
-            .status()
-            .expect("tmux must be installed to run this test (apt-get install tmux)");
-        assert!(status.success(), "tmux new-session failed");
-        Session(name)
-    }
-
-    fn tmux(&self, args: &[&str]) -> String {
-        let out = Command::new("tmux").args(args).output().unwrap();
-        String::from_utf8_lossy(&out.stdout).into_owned()
-    }
-
-    fn capture(&self) -> String {
-        self.tmux(&["capture-pane", "-p", "-t", &self.0])
-    }
-
-    fn wait_for(&self, what: &str, pred: impl Fn(&str) -> bool) -> String {
-        let started = Instant::now();
-        loop {
-            let screen = self.capture();
-            if pred(&screen) {
-                return screen;
-            }
-            if started.elapsed() > Duration::from_secs(15) {
-                panic!("timed out waiting for {what}; the pane shows:\n{screen}");
-            }
-            std::thread::sleep(Duration::from_millis(100));
-        }
-    }
-}
-
-impl Drop for Session {
-    fn drop(&mut self) {
-        let _ = Command::new("tmux")
-            .args(["kill-session", "-t", &self.0])
-            .status();
-    }
-}
 
 /// Runs `args` in a fresh session, ends it with `how` (a signal name for
 /// kill, or "C-c" typed), and checks the terminal and the exit code.
@@ -70,7 +18,7 @@ fn ended_by(tag: &str, args: &str, ready: &str, how: &str, code: i32) {
     let s = Session::start(tag, &command);
     s.wait_for("the screen", |t| t.contains(ready));
     if how == "C-c" {
-        s.tmux(&["send-keys", "-t", &s.0, "C-c"]);
+        s.keys(&["C-c"]);
     } else {
         let pid = std::fs::read_to_string(&pidfile).unwrap();
         let status = Command::new("kill")
@@ -95,13 +43,7 @@ fn ended_by(tag: &str, args: &str, ready: &str, how: &str, code: i32) {
         !flat.contains("-icanon") && !flat.contains("-echo "),
         "{how}:\n{screen}"
     );
-    let state = s.tmux(&[
-        "display",
-        "-p",
-        "-t",
-        &s.0,
-        "#{alternate_on} #{cursor_flag}",
-    ]);
+    let state = s.display("#{alternate_on} #{cursor_flag}");
     assert_eq!(
         state.trim(),
         "0 1",
@@ -136,4 +78,43 @@ fn compare_is_restored_on_sigterm_and_ctrl_c() {
     let args = "compare scenarios/lattice-4x4.ron --algo movable-epsilon --algo knots-door";
     ended_by("cmp-term", args, "step 0", "TERM", 143);
     ended_by("cmp-ctrlc", args, "step 0", "C-c", 130);
+}
+
+/// A terminal that goes away (its window closed, here its tmux server
+/// killed) must end the stepper: a closed pty reads as endless EOF, and a
+/// stepper left spinning on it once ate a CPU for hours.
+#[test]
+fn a_closed_terminal_ends_the_stepper() {
+    let dir = tempfile::tempdir().unwrap();
+    let pidfile = dir.path().join("pid");
+    let command = format!(
+        "sh -c 'echo $$ > {pid}; exec \"{BIN}\" {STEP}'",
+        pid = pidfile.display()
+    );
+    let s = Session::start("hangup", &command);
+    s.wait_for("the stepper", |t| t.contains("step 0 /"));
+    let pid = std::fs::read_to_string(&pidfile)
+        .unwrap()
+        .trim()
+        .to_string();
+    s.kill();
+    let started = std::time::Instant::now();
+    // Running means a /proc entry that is not a zombie: a zombie has ended,
+    // it only waits for whoever adopted it to reap it.
+    let running = || {
+        std::fs::read_to_string(format!("/proc/{pid}/stat"))
+            .map(|stat| {
+                stat.rsplit(") ")
+                    .next()
+                    .is_some_and(|rest| !rest.starts_with('Z'))
+            })
+            .unwrap_or(false)
+    };
+    while running() {
+        assert!(
+            started.elapsed() < std::time::Duration::from_secs(10),
+            "the stepper (pid {pid}) is still running 10 s after its terminal closed"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
 }

@@ -3,7 +3,7 @@
 //! each trace replays without contradiction, to the robot's own costs and a
 //! map isomorphic to the world.
 
-mod algo_short_support;
+use crate::algo_short_support;
 
 use algo_short_support::{choices, world};
 use clew::event::Event;

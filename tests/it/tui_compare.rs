@@ -2,8 +2,7 @@
 //! documented (crossings together, augmentations aligned by count), the
 //! screen shows both costs and their ratio, and it draws for every algorithm.
 
-#[path = "tui_common/mod.rs"]
-mod common;
+use crate::tui_common as common;
 
 use clew::algo::ALGORITHMS;
 use clew::tui::compare::{Compare, render_text};

@@ -4,7 +4,7 @@
 //! checked against its world with the isomorphism checker, and relabelled or
 //! rotated twins must give the very same robot-side events and costs.
 
-mod common;
+use crate::common;
 
 use clew::algo::Choice;
 use common::*;

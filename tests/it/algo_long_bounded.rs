@@ -3,7 +3,7 @@
 //! checked event for event, which implies the same crossings by intent — and
 //! a shorter string does change the run.
 
-mod common;
+use crate::common;
 
 use clew::scenario;
 use clew::world::{self, World};

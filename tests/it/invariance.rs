@@ -3,7 +3,7 @@
 //! robot-side event, no cost and no map. A difference means an algorithm saw
 //! ground truth.
 
-mod algo_short_support;
+use crate::algo_short_support;
 
 use algo_short_support::{choices, permutation, world};
 use clew::algo::Map;

@@ -376,7 +376,8 @@ fn unusable_output_paths_exit_2_before_the_run_with_a_true_message() {
     let default = scenario("default.ron");
     let sys = "/sys/clew-test.ron";
     let slash = format!("{}/", dir.path().join("t.ron").display());
-    let missing = dir.path().join("no/such/t.ron").display().to_string();
+    std::fs::write(dir.path().join("file"), "").unwrap();
+    let through_a_file = dir.path().join("file/t.ron").display().to_string();
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (
             vec!["run", &default, "--algo", "knots-door", "--trace-out", sys],
@@ -404,9 +405,9 @@ fn unusable_output_paths_exit_2_before_the_run_with_a_true_message() {
                 "--algo",
                 "knots-door",
                 "--trace-out",
-                &missing,
+                &through_a_file,
             ],
-            "does not exist",
+            "file is not a directory",
         ),
         (
             vec!["scenario", "gen", "cycle", "4", "--out", sys],
@@ -790,4 +791,69 @@ fn stale_temporary_files_of_a_killed_write_are_removed_by_the_next() {
     assert!(!stale.exists(), "the stale temporary file is still there");
     assert!(live.exists(), "a running writer's file was removed");
     assert!(other.exists(), "another target's file was removed");
+}
+
+/// One rule for every output, a file or a directory of files: missing
+/// directories are made (only once the output is written), and each file
+/// written is confirmed on stderr, never on stdout, which stays the data.
+#[test]
+fn every_output_makes_its_missing_directories_and_says_what_it_wrote() {
+    let dir = tempfile::tempdir().unwrap();
+    let default = scenario("default.ron");
+    let at = |p: &str| dir.path().join(p).display().to_string();
+    let trace = at("a/run/t.ron");
+    let map = at("b/m.json");
+    let out = clew(&[
+        "run",
+        &default,
+        "--algo",
+        "knots-door",
+        "--trace-out",
+        &trace,
+        "--map-out",
+        &map,
+    ]);
+    assert_eq!(out.code, Some(0), "{}", out.stderr);
+    assert!(
+        out.stderr
+            .contains(&format!("clew: wrote 165 events to {trace} (")),
+        "{}",
+        out.stderr
+    );
+    assert!(
+        out.stderr
+            .contains(&format!("clew: wrote the map to {map} (")),
+        "{}",
+        out.stderr
+    );
+    assert!(!out.stdout.contains("wrote"), "{}", out.stdout);
+    let generated = at("c/d/cycle.ron");
+    let out = clew(&["scenario", "gen", "cycle", "4", "--out", &generated]);
+    assert_eq!(out.code, Some(0), "{}", out.stderr);
+    assert!(
+        out.stderr
+            .contains(&format!("clew: wrote the scenario to {generated} (")),
+        "{}",
+        out.stderr
+    );
+    assert!(out.stdout.is_empty(), "{}", out.stdout);
+    let svg = at("e/f/");
+    let out = clew(&["export", &trace, "--svg", &svg]);
+    assert_eq!(out.code, Some(0), "{}", out.stderr);
+    for made in [&trace, &map, &generated] {
+        assert!(Path::new(made).is_file(), "{made}");
+    }
+    assert!(std::fs::read_dir(&svg).unwrap().count() > 0);
+    // A run that fails before writing makes nothing.
+    let never = at("g/h/t.ron");
+    let out = clew(&[
+        "run",
+        "no/such.ron",
+        "--algo",
+        "knots-door",
+        "--trace-out",
+        &never,
+    ]);
+    assert_eq!(out.code, Some(2));
+    assert!(!dir.path().join("g").exists());
 }

@@ -2,8 +2,7 @@
 //! the run itself (the step is the crossing count, and any step reached by
 //! seeking equals the same step reached from the start).
 
-#[path = "tui_common/mod.rs"]
-mod common;
+use crate::tui_common as common;
 
 use clew::event::Event;
 use clew::replay::Observer;

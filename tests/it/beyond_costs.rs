@@ -3,7 +3,7 @@
 //! twin cheaper in total on the Figure 4 and Figure 5 worlds.
 //! `cargo test --test beyond_costs -- --nocapture` prints the tables.
 
-mod algo_short_support;
+use crate::algo_short_support;
 
 use algo_short_support::world;
 use clew::algo::Choice;

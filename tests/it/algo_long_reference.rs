@@ -5,7 +5,7 @@
 //! must get the very same counts on every world (the acceptance criterion
 //! "an independent implementation of MODEL.md gets the same count").
 
-mod common;
+use crate::common;
 
 use clew::world::{self, World};
 use common::*;

@@ -4,8 +4,7 @@
 //! in full, equal to the run's own costs (what `clew run` prints) and the
 //! algorithm's bound; a status message must appear whole, wrapped or not.
 
-#[path = "tui_common/mod.rs"]
-mod common;
+use crate::tui_common as common;
 
 use clew::algo::Choice;
 use clew::event::{Costs, Event, Intent};

@@ -137,9 +137,9 @@ fn bad_input_exits_2_with_a_clear_line() {
                 "--algo",
                 "fixed-epsilon",
                 "--map-out",
-                "no/such/dir/m.json",
+                "Cargo.toml/m.json",
             ],
-            "does not exist",
+            "Cargo.toml is not a directory",
         ),
     ];
     for (args, want) in cases {

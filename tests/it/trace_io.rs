@@ -74,8 +74,12 @@ fn saving_refuses_to_overwrite_without_force_and_leaves_no_temp_file() {
     assert_eq!(trace::load(&p).unwrap(), first());
     let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
     assert_eq!(names.len(), 1, "a temporary file was left behind");
-    let err = trace::save(&dir.path().join("no/such/dir/t.ron"), &first(), false).unwrap_err();
-    assert!(err.to_string().contains("does not exist"), "{err}");
+    // Missing directories are made; a file in the way is said plainly.
+    let deep = dir.path().join("no/such/dir/t.ron");
+    trace::save(&deep, &first(), false).unwrap();
+    assert_eq!(trace::load(&deep).unwrap(), first());
+    let err = trace::save(&p.join("t.ron"), &first(), false).unwrap_err();
+    assert!(err.to_string().contains("is not a directory"), "{err}");
 }
 
 /// The error for `text` saved as a file, as one line.

@@ -2,7 +2,7 @@
 //! every shipped scenario correctly. New files in scenarios/ are covered as
 //! they arrive.
 
-mod algo_short_support;
+use crate::algo_short_support;
 
 use algo_short_support::choices;
 use clew::body::{Halt, NullSink};

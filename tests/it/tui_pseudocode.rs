@@ -2,8 +2,7 @@
 //! listing (or, for the few physical events no line describes, to none), the
 //! paper's numbering is where it should be, and the panel draws.
 
-#[path = "tui_common/mod.rs"]
-mod common;
+use crate::tui_common as common;
 
 use clew::algo::{ALGORITHMS, Choice};
 use clew::event::{Event, Intent};

@@ -2,90 +2,9 @@
 //! terminal is given back on q and on Ctrl-C. Also: without a terminal,
 //! `clew step` refuses with a hint instead of drawing into a pipe.
 
+use crate::tmux::{BIN, Session, shell};
 use std::path::Path;
 use std::process::Command;
-use std::time::{Duration, Instant};
-
-const BIN: &str = env!("CARGO_BIN_EXE_clew");
-
-/// A tmux session that is killed however the test ends.
-struct Session(String);
-
-impl Session {
-    fn start(tag: &str, command: &str) -> Session {
-        Session::start_in(tag, command, Path::new(env!("CARGO_MANIFEST_DIR")))
-    }
-
-    /// A 120 × 40 session running `command` in `dir`.
-    fn start_in(tag: &str, command: &str, dir: &Path) -> Session {
-        let name = format!("clew-test-{tag}-{}", std::process::id());
-        let status = Command::new("tmux")
-            .args([
-                "new-session",
-                "-d",
-                "-s",
-                &name,
-                "-x",
-                "120",
-                "-y",
-                "40",
-                "-c",
-            ])
-            .arg(dir)
-            .arg(command)
-            .status()
-            .expect("tmux must be installed to run this test (apt-get install tmux)");
-        assert!(status.success(), "tmux new-session failed");
-        Session(name)
-    }
-
-    fn keys(&self, keys: &[&str]) {
-        let status = Command::new("tmux")
-            .args(["send-keys", "-t", &self.0])
-            .args(keys)
-            .status()
-            .unwrap();
-        assert!(status.success());
-    }
-
-    fn capture(&self) -> String {
-        let out = Command::new("tmux")
-            .args(["capture-pane", "-p", "-t", &self.0])
-            .output()
-            .unwrap();
-        String::from_utf8_lossy(&out.stdout).into_owned()
-    }
-
-    /// Polls the pane for up to 10 s until `pred` holds.
-    fn wait_for(&self, what: &str, pred: impl Fn(&str) -> bool) -> String {
-        let started = Instant::now();
-        let mut last = String::new();
-        loop {
-            let screen = self.capture();
-            // A frame is written in pieces: take it once it holds still.
-            if pred(&screen) && screen == last {
-                return screen;
-            }
-            last = screen.clone();
-            if started.elapsed() > Duration::from_secs(10) {
-                panic!("timed out waiting for {what}; the pane shows:\n{screen}");
-            }
-            std::thread::sleep(Duration::from_millis(100));
-        }
-    }
-}
-
-impl Drop for Session {
-    fn drop(&mut self) {
-        let _ = Command::new("tmux")
-            .args(["kill-session", "-t", &self.0])
-            .status();
-    }
-}
-
-fn shell(args: &str) -> String {
-    format!("sh -c '\"{BIN}\" {args}; echo RESTORED; sleep 5'")
-}
 
 #[test]
 fn stepper_runs_in_tmux_and_restores_the_terminal() {
@@ -136,15 +55,9 @@ fn ctrl_c_quits_and_restores_the_terminal() {
 fn a_tiny_terminal_gets_a_message_not_a_garbled_screen() {
     let s = Session::start("tiny", &shell("step scenarios/lattice-4x4.ron"));
     s.wait_for("the stepper", |t| t.contains("step 0 /"));
-    Command::new("tmux")
-        .args(["resize-window", "-t", &s.0, "-x", "60", "-y", "20"])
-        .status()
-        .unwrap();
+    s.resize(60, 20);
     s.wait_for("the too-small message", |t| t.contains("too small"));
-    Command::new("tmux")
-        .args(["resize-window", "-t", &s.0, "-x", "120", "-y", "40"])
-        .status()
-        .unwrap();
+    s.resize(120, 40);
     s.wait_for("the stepper again", |t| t.contains("Hypothesis"));
     s.keys(&["q"]);
     s.wait_for("the shell", |t| t.contains("RESTORED"));

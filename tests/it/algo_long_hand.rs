@@ -13,7 +13,7 @@
 //!   w3: [p0 -> w2, p1 -> w1]
 //! so w1 w2 w3 is the triangle and w0 w1 the tail.
 
-mod common;
+use crate::common;
 
 use clew::event::{Event, Half, Intent};
 use clew::world::{self, World};

@@ -2,8 +2,7 @@
 //! every edge a line between its two vertices, labels where there is room,
 //! parallel edges apart, zoom, pan, follow, and the mouse.
 
-#[path = "tui_common/mod.rs"]
-mod common;
+use crate::tui_common as common;
 
 use clew::tui::widgets::world::{frame, frame_in};
 use clew::tui::{Action, App, View, render_text, ui};

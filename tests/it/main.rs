@@ -1,0 +1,54 @@
+//! clew's integration tests, one crate so that cargo links one binary.
+//! Each module was a test file of its own; shared helpers are modules too.
+
+mod algo_short_support;
+mod common;
+mod tmux;
+mod tui_common;
+
+mod algo_long_bounded;
+mod algo_long_hand;
+mod algo_long_lattice;
+mod algo_long_props;
+mod algo_long_reference;
+mod algo_short_cli;
+mod algo_short_hand;
+mod algorithms_all;
+mod architecture;
+mod beyond_costs;
+mod beyond_marker;
+mod beyond_replay;
+mod body_string;
+mod distinguish;
+mod distinguish_cli;
+mod experiment;
+mod export_cli;
+mod harden_cli;
+mod invariance;
+mod iso;
+mod map_layout;
+mod mutation_fuzz;
+mod proptest_maps;
+mod reference_counts;
+mod replay_core;
+mod replay_every_algorithm;
+mod scenario_errors;
+mod scenario_export;
+mod scenario_fuzz;
+mod scenario_planar_code;
+mod scenario_shipped;
+mod signals_tmux;
+mod smoke;
+mod teach_tmux;
+mod trace_cli;
+mod trace_fuzz;
+mod trace_golden;
+mod trace_io;
+mod tui_compare;
+mod tui_keys;
+mod tui_pseudocode;
+mod tui_render;
+mod tui_senses;
+mod tui_sizes;
+mod tui_tmux;
+mod tui_world;
