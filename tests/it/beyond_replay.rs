@@ -14,7 +14,7 @@ use proptest::prelude::*;
 use std::sync::Arc;
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 200, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: crate::size::cases(50, 200), failure_persistence: None, ..ProptestConfig::default() })]
 
     #[test]
     fn every_trace_replays(w in world(8, 12)) {

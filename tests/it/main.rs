@@ -3,6 +3,7 @@
 
 mod algo_short_support;
 mod common;
+mod size;
 mod tmux;
 mod tui_common;
 

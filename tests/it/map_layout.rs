@@ -113,6 +113,10 @@ fn grid_edges(rot: &Rotation, pos: &[(f64, f64)]) -> (usize, usize) {
 fn every_planar_step_is_drawn_without_crossings_in_door_order() {
     let mut failures = Vec::new();
     for (name, s) in shipped() {
+        // The 20 × 20 worlds take most of the time: full sizes only.
+        if s.world.n() > 100 && !crate::size::large() {
+            continue;
+        }
         for algo in ["movable-epsilon", "knots-door"] {
             let maps = maps(&s, algo);
             let mut layout = MapLayout::new();

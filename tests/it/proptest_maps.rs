@@ -14,7 +14,7 @@ use proptest::prelude::*;
 use std::sync::Arc;
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(500))]
+    #![proptest_config(ProptestConfig::with_cases(crate::size::cases(100, 500)))]
 
     #[test]
     fn every_algorithm_maps_random_multigraphs(w in world(8, 12)) {
