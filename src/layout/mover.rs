@@ -11,6 +11,11 @@
 use super::plane::{APART, CLEAR, P, cross, dist, in_triangle, orient, seg_dist};
 use std::collections::HashMap;
 
+/// Cells are looked up on every tried move: a fast fixed hash (no
+/// per-process seed, so nothing about a run depends on the process) instead
+/// of SipHash, which took an eighth of the layout's time.
+type Grid = HashMap<Cell, Vec<usize>, foldhash::fast::FixedState>;
+
 const EPS: f64 = 1e-9;
 /// Edges spanning more cells than this are checked against every move.
 const LONG: i64 = 64;
@@ -22,8 +27,8 @@ pub struct Mover {
     adj: Vec<Vec<usize>>,
     edges: Vec<(usize, usize)>,
     incident: Vec<Vec<usize>>,
-    vertices: HashMap<Cell, Vec<usize>>,
-    cells: HashMap<Cell, Vec<usize>>,
+    vertices: Grid,
+    cells: Grid,
     long: Vec<usize>,
     mark: Vec<u32>,
     stamp: u32,
@@ -55,8 +60,8 @@ impl Mover {
             adj,
             edges: edges.to_vec(),
             incident,
-            vertices: HashMap::new(),
-            cells: HashMap::new(),
+            vertices: Grid::default(),
+            cells: Grid::default(),
             long: Vec::new(),
             mark: vec![0; edges.len().max(n)],
             stamp: 0,
