@@ -62,6 +62,10 @@ pub struct Observer {
     /// Map vertex s lies at world vertex `image[s].0`, its door 0 being port
     /// `image[s].1` there.
     image: Vec<(usize, usize)>,
+    /// The inverse of `image`: the map vertex at each world vertex, if any
+    /// (`u32::MAX`: none). A non-loop augmentation checks v_u against it in
+    /// O(1); a scan of `image` made replay quadratic in n.
+    in_s: Vec<u32>,
     activity: Activity,
     /// Events applied so far.
     applied: u64,
@@ -72,10 +76,13 @@ impl Observer {
     pub fn new(world: Arc<World>, length: StringLength) -> Observer {
         let start = (world.start(), world.start_port());
         let map = Map::new(world.degree(world.start()));
+        let mut in_s = vec![u32::MAX; world.n()];
+        in_s[start.0] = 0;
         Observer {
             body: Body::new(world, length),
             map,
             image: vec![start],
+            in_s,
             activity: Activity::default(),
             applied: 0,
             last: None,
@@ -98,6 +105,14 @@ impl Observer {
     /// The world vertex and door-0 port of each map vertex.
     pub fn image(&self) -> &[(usize, usize)] {
         &self.image
+    }
+
+    /// The map vertex at world vertex `w`, if S has one there.
+    pub fn map_vertex_at(&self, w: usize) -> Option<usize> {
+        self.in_s
+            .get(w)
+            .filter(|&&s| s != u32::MAX)
+            .map(|&s| s as usize)
     }
 
     /// The world port behind map door `door` of map vertex `v`.
@@ -287,12 +302,13 @@ impl Observer {
         if degree != actual {
             return Err(format!("v_u has degree {actual}, not {degree}"));
         }
-        if let Some(s) = self.image.iter().position(|&(x, _)| x == w) {
+        if let Some(s) = self.map_vertex_at(w) {
             return Err(format!(
                 "v_u is already in S as v{s}: the map would be wrong"
             ));
         }
         self.map.add_vertex(e, degree);
+        self.in_s[w] = self.image.len() as u32;
         self.image.push((w, p));
         self.finish_augmentation();
         Ok(())

@@ -164,10 +164,17 @@ impl Graph {
         let n = self.n();
         // The positions of w in v's list, per (v, w), in order.
         let mut at: std::collections::HashMap<(usize, usize), Vec<usize>> = Default::default();
+        // Where each entry stands in its bundle: looked up, not searched, so
+        // that a bundle of d parallel edges costs O(d), not O(d²).
+        let mut rank: Vec<Vec<usize>> = Vec::with_capacity(n);
         for (v, list) in self.neighbours.iter().enumerate() {
+            let mut ranks = Vec::with_capacity(list.len());
             for (p, &w) in list.iter().enumerate() {
-                at.entry((v, w)).or_default().push(p);
+                let bundle = at.entry((v, w)).or_default();
+                ranks.push(bundle.len());
+                bundle.push(p);
             }
+            rank.push(ranks);
         }
         let mut edges = Vec::new();
         let mut rotation: Vec<Vec<usize>> = self
@@ -201,7 +208,7 @@ impl Graph {
                         there.len()
                     ));
                 }
-                let k = here.iter().position(|&x| x == p).expect("p is listed");
+                let k = rank[v][p];
                 let q = there[there.len() - 1 - k];
                 rotation[v][p] = edges.len();
                 rotation[w][q] = edges.len();

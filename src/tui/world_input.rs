@@ -153,7 +153,7 @@ impl App {
         };
         let map_vertex = match self.view() {
             View::Robot => Some(v),
-            View::Truth => self.observer().image().iter().position(|&(w, _)| w == v),
+            View::Truth => self.observer().map_vertex_at(v),
         };
         match map_vertex {
             Some(s) => self.inspect(s),

@@ -343,7 +343,7 @@ pub fn robot(app: &App) -> Scene {
     let robot = if crate::tui::reading::lost_beyond_e(app) {
         act.e.map(|e| layout.stub(e.v as usize, e.door as usize))
     } else {
-        (0..n).find(|&v| obs.image()[v].0 == here).map(|v| {
+        obs.map_vertex_at(here).filter(|&v| v < n).map(|v| {
             mark(&mut vertices, v, "R", style::ROBOT);
             pos[v]
         })
