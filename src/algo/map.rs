@@ -17,16 +17,36 @@ pub enum Door {
 
 /// S and U. Map vertex 0 is v0; door 0 of any other vertex is the door by
 /// which the robot first entered it.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug)]
 pub struct Map {
     /// Every door of S in one table, vertex after vertex: a new vertex costs
     /// no allocation of its own (the knotted runs add one per crossing).
     doors: Vec<Door>,
     /// Vertex v's doors are `doors[first[v]..first[v + 1]]`.
     first: Vec<u32>,
+    /// Per vertex, its first door in U (its degree when none is): every
+    /// door before it is explored or taken. A hub's open doors are then
+    /// found without passing its explored ones, so a crossing costs the
+    /// same at any degree.
+    first_open: Vec<u32>,
+    /// The vertices with a door in U, in no particular order, and each
+    /// vertex's place in that list (`u32::MAX`: not in it). Candidates are
+    /// listed from it, not found by scanning S.
+    with_open: Vec<u32>,
+    slot: Vec<u32>,
     open: usize,
     edges: usize,
 }
+
+/// Two maps are equal when they hold the same doors: the order of the
+/// index `with_open` depends on the history, not on S and U.
+impl PartialEq for Map {
+    fn eq(&self, other: &Map) -> bool {
+        self.doors == other.doors && self.first == other.first
+    }
+}
+
+impl Eq for Map {}
 
 impl Map {
     /// S = {v0} with `degree` doors, all in U.
@@ -34,6 +54,9 @@ impl Map {
         Map {
             doors: vec![Door::Open; degree],
             first: vec![0, degree as u32],
+            first_open: vec![0],
+            with_open: if degree > 0 { vec![0] } else { Vec::new() },
+            slot: vec![if degree > 0 { 0 } else { u32::MAX }],
             open: degree,
             edges: 0,
         }
@@ -80,15 +103,56 @@ impl Map {
     }
 
     pub fn open_doors(&self, v: usize) -> impl Iterator<Item = usize> + '_ {
-        self.doors_of(v)
+        let from = self.first_open[v] as usize;
+        self.doors_of(v)[from..]
             .iter()
             .enumerate()
             .filter(|(_, d)| **d == Door::Open)
-            .map(|(i, _)| i)
+            .map(move |(i, _)| from + i)
     }
 
     pub fn has_open(&self, v: usize) -> bool {
-        self.doors_of(v).contains(&Door::Open)
+        (self.first_open[v] as usize) < self.degree(v)
+    }
+
+    /// Keeps `first_open[v]` true after door `door` of v left U.
+    fn closed(&mut self, v: usize, door: usize) {
+        if self.first_open[v] as usize == door {
+            let doors = &self.doors[self.first[v] as usize..self.first[v + 1] as usize];
+            let next = doors[door..]
+                .iter()
+                .position(|d| *d == Door::Open)
+                .map_or(doors.len(), |k| door + k);
+            self.first_open[v] = next as u32;
+            if next == doors.len() {
+                self.leave_open_list(v);
+            }
+        }
+    }
+
+    fn leave_open_list(&mut self, v: usize) {
+        let at = self.slot[v];
+        if at == u32::MAX {
+            return;
+        }
+        self.with_open.swap_remove(at as usize);
+        if let Some(&moved) = self.with_open.get(at as usize) {
+            self.slot[moved as usize] = at;
+        }
+        self.slot[v] = u32::MAX;
+    }
+
+    fn join_open_list(&mut self, v: usize) {
+        if self.slot[v] == u32::MAX {
+            self.slot[v] = self.with_open.len() as u32;
+            self.with_open.push(v as u32);
+        }
+    }
+
+    /// The vertices with a door in U, in no particular order: what a tour of
+    /// candidates starts from, without passing the rest of S.
+    pub fn vertices_with_open(&self) -> &[u32] {
+        &self.with_open
     }
 
     /// Removes e from U: it is now the edge under exploration.
@@ -98,6 +162,7 @@ impl Map {
         assert_eq!(*door, Door::Open, "take: {e} is not in U");
         *door = Door::Taken;
         self.open -= 1;
+        self.closed(e.v as usize, e.door as usize);
     }
 
     /// Puts e back in U: its crossing was refused (the string ran out).
@@ -106,17 +171,24 @@ impl Map {
         assert_eq!(self.doors[i], Door::Taken, "give back: {e} was not taken");
         self.doors[i] = Door::Open;
         self.open += 1;
+        let v = e.v as usize;
+        self.first_open[v] = self.first_open[v].min(e.door);
+        self.join_open_list(v);
     }
 
     fn close(&mut self, h: Half, to: Half) {
         let i = self.index(h);
         let door = &mut self.doors[i];
-        match *door {
-            Door::Open => self.open -= 1,
-            Door::Taken => {}
+        let was_open = match *door {
+            Door::Open => true,
+            Door::Taken => false,
             Door::To(_) => panic!("{h} is already explored"),
-        }
+        };
         *door = Door::To(to);
+        if was_open {
+            self.open -= 1;
+            self.closed(h.v as usize, h.door as usize);
+        }
     }
 
     /// Non-loop augmentation: v_u is new, with `degree` doors; its door 0 is the
@@ -126,6 +198,9 @@ impl Map {
         let v = self.n();
         self.doors.resize(self.doors.len() + degree, Door::Open);
         self.first.push(self.doors.len() as u32);
+        self.first_open.push(0);
+        self.slot.push(u32::MAX);
+        self.join_open_list(v);
         self.open += degree;
         let far = Half::new(v, 0);
         self.close(far, e);
@@ -169,5 +244,64 @@ impl Map {
             "{h} is not a door of S"
         );
         self.first[h.v as usize] as usize + h.door as usize
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 500, failure_persistence: None, ..ProptestConfig::default() })]
+        /// The indexes (first open door, vertices with an open door) say
+        /// what a scan of the doors says, through takes, give-backs, new
+        /// vertices and joins in any order.
+        #[test]
+        fn indexes_agree_with_a_scan(ops in prop::collection::vec(any::<(u8, u8, u8)>(), 0..60)) {
+            let mut map = Map::new(3);
+            let mut taken: Vec<Half> = Vec::new();
+            for (kind, pick, degree) in ops {
+                let open: Vec<Half> = (0..map.n())
+                    .flat_map(|v| (0..map.degree(v)).map(move |d| Half::new(v, d)))
+                    .filter(|&h| map.door(h) == Door::Open)
+                    .collect();
+                match kind % 4 {
+                    0 if !open.is_empty() => {
+                        let e = open[pick as usize % open.len()];
+                        map.take(e);
+                        taken.push(e);
+                    }
+                    1 if !taken.is_empty() => {
+                        let e = taken.swap_remove(pick as usize % taken.len());
+                        map.give_back(e);
+                    }
+                    2 if !taken.is_empty() => {
+                        let e = taken.swap_remove(pick as usize % taken.len());
+                        map.add_vertex(e, 1 + degree as usize % 5);
+                    }
+                    3 if !taken.is_empty() && !open.is_empty() => {
+                        let e = taken.swap_remove(pick as usize % taken.len());
+                        map.join(e, open[degree as usize % open.len()]);
+                    }
+                    _ => {}
+                }
+                let mut listed: Vec<usize> = map.vertices_with_open().iter().map(|&v| v as usize).collect();
+                listed.sort();
+                let scanned: Vec<usize> = (0..map.n())
+                    .filter(|&v| map.doors_of(v).contains(&Door::Open))
+                    .collect();
+                prop_assert_eq!(listed, scanned.clone());
+                for v in 0..map.n() {
+                    prop_assert_eq!(map.has_open(v), scanned.contains(&v));
+                    let doors: Vec<usize> = map.open_doors(v).collect();
+                    let want: Vec<usize> = (0..map.degree(v))
+                        .filter(|&d| map.door(Half::new(v, d)) == Door::Open)
+                        .collect();
+                    prop_assert_eq!(doors, want);
+                }
+                prop_assert_eq!(map.u().count(), map.u_len());
+            }
+        }
     }
 }

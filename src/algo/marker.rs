@@ -39,6 +39,7 @@
 //! Intents: every crossing of steps 1 and 2 is `validate`, the way back to
 //! v_u after a fruitless tour `retrace`.
 
+use super::candidates::Candidates;
 use super::frame::{Doors, Memory};
 use super::movable_epsilon::{non_loop, tour};
 use super::nav::{Arrival, greedy};
@@ -50,8 +51,9 @@ use crate::event::{Event, Half, Intent};
 pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
     let map = Map::new(robot.degree());
     let mut search = Search::new();
+    let mut candidates = Candidates::new();
     greedy(robot, map, |robot, map, e| {
-        validate(robot, map, &mut search, e)
+        validate(robot, map, &mut search, &mut candidates, e)
     })
 }
 
@@ -59,10 +61,10 @@ fn validate(
     robot: &mut Robot,
     map: &mut Map,
     search: &mut Search,
+    candidates: &mut Candidates,
     e: Half,
 ) -> Result<Arrival, Halt> {
-    let mut left: Vec<bool> = (0..map.n()).map(|v| map.has_open(v)).collect();
-    let of = left.iter().filter(|&&c| c).count() as u32;
+    let of = candidates.fill(map, |_| true);
     if of == 0 {
         return non_loop(robot, map, e).map(Arrival::Known);
     }
@@ -73,9 +75,15 @@ fn validate(
         at: v_k,
         ref_door: a,
     };
-    if tour(robot, map, search, &mut pose, &mut left, of, |robot| {
-        robot.marker_here()
-    })? {
+    if tour(
+        robot,
+        map,
+        search,
+        &mut pose,
+        candidates.left(),
+        of,
+        |robot| robot.marker_here(),
+    )? {
         robot.note(Event::Confirm)?;
         let Some((c, fetch)) = back_link(robot, map, search, &mut pose, e)? else {
             robot.note(Event::Defer { e })?;

@@ -7,6 +7,7 @@ pub mod nav;
 
 mod bounded;
 mod bounded_unknown;
+mod candidates;
 mod circumference;
 mod fixed_epsilon;
 mod fixed_epsilon_plus;

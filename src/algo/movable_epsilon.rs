@@ -25,6 +25,7 @@
 //!   order is `Confirm`, `Loop`, `Untie`; after an unsuccessful tour it is
 //!   `Untie`, `NonLoop`.
 
+use super::candidates::Candidates;
 use super::nav::greedy;
 use super::search::Search;
 use super::{Door, Map, Params, Pose};
@@ -39,8 +40,9 @@ pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
 pub(super) fn run_with(robot: &mut Robot, prune: bool) -> Result<Map, Halt> {
     let map = Map::new(robot.degree());
     let mut search = Search::new();
+    let mut candidates = Candidates::new();
     greedy(robot, map, |robot, map, e| {
-        validate(robot, map, &mut search, e, prune)
+        validate(robot, map, &mut search, &mut candidates, e, prune)
     })
 }
 
@@ -50,15 +52,13 @@ fn validate(
     robot: &mut Robot,
     map: &mut Map,
     search: &mut Search,
+    candidates: &mut Candidates,
     e: Half,
     prune: bool,
 ) -> Result<Pose, Halt> {
     // The candidates not visited yet.
     let degree = robot.degree();
-    let mut left: Vec<bool> = (0..map.n())
-        .map(|v| map.has_open(v) && (!prune || map.degree(v) == degree))
-        .collect();
-    let of = left.iter().filter(|&&c| c).count() as u32;
+    let of = candidates.fill(map, |v| !prune || map.degree(v) == degree);
     if of == 0 {
         return non_loop(robot, map, e);
     }
@@ -69,9 +69,15 @@ fn validate(
         at: v_k,
         ref_door: a,
     };
-    let found = tour(robot, map, search, &mut pose, &mut left, of, |robot| {
-        robot.tied_here().is_some()
-    })?;
+    let found = tour(
+        robot,
+        map,
+        search,
+        &mut pose,
+        candidates.left(),
+        of,
+        |robot| robot.tied_here().is_some(),
+    )?;
     if found {
         let y = pose.at;
         let Some(Some(c)) = robot.tied_here() else {

@@ -41,11 +41,7 @@ impl Search {
             self.dist.resize(n, 0);
             self.up.resize(n, 0);
         }
-        self.stamp = self.stamp.wrapping_add(1);
-        if self.stamp == 0 {
-            self.mark.fill(0);
-            self.stamp = 1;
-        }
+        self.fresh_stamp();
         self.root = root;
         self.queue.clear();
         self.queue.push(root as u32);
@@ -69,6 +65,15 @@ impl Search {
                     }
                 }
             }
+        }
+    }
+
+    /// A stamp no mark holds yet.
+    fn fresh_stamp(&mut self) {
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.mark.fill(0);
+            self.stamp = 1;
         }
     }
 
@@ -143,12 +148,39 @@ impl Search {
     /// rooted at `to`. The search stops once `from` is discovered, which fixes
     /// every parent on its way up.
     pub fn path(&mut self, map: &Map, from: usize, to: usize) -> &[Half] {
+        self.path.clear();
         if from == to {
-            self.path.clear();
+            return &self.path;
+        }
+        // A neighbour of a hub: the search from `to` would find `from`
+        // through the lowest door of `to` that leads to it, scanning up to
+        // deg(to) doors first. The same door is found from `from`'s side in
+        // deg(from), so a step costs the smaller degree, not the hub's.
+        if map.degree(from) < map.degree(to)
+            && let Some(door) = Self::adjacent(map, from, to)
+        {
+            // No vertex counts as discovered by this search.
+            self.fresh_stamp();
+            self.root = to;
+            self.path.push(Half::new(from, door));
             return &self.path;
         }
         self.grow(map, to, |w, _| w == from);
         self.path_up(map, from)
+    }
+
+    /// The door of `from` on which the search from its neighbour `to` would
+    /// discover it: the one whose far end is the lowest door of `to`.
+    fn adjacent(map: &Map, from: usize, to: usize) -> Option<usize> {
+        map.doors_of(from)
+            .iter()
+            .enumerate()
+            .filter_map(|(i, d)| match *d {
+                Door::To(t) if t.v as usize == to => Some((t.door, i)),
+                _ => None,
+            })
+            .min()
+            .map(|(_, i)| i)
     }
 
     /// Moves the robot to map vertex `to` along the shortest S-path.

@@ -44,6 +44,7 @@
 //! segments laid at once: the stack's depth plus, during a loop augmentation,
 //! the segment along e (at most n in all).
 
+use super::candidates::Candidates;
 use super::search::Search;
 use super::{Map, Pose};
 use crate::body::{Halt, Robot, Step};
@@ -81,7 +82,7 @@ pub(super) fn run_with(robot: &mut Robot, length: Option<u32>, rules: Rules) -> 
         length,
         rules,
         search: Search::new(),
-        left: Vec::new(),
+        candidates: Candidates::new(),
     };
     while !dfs.map.u_is_empty() {
         dfs.step(robot)?;
@@ -102,7 +103,7 @@ struct Dfs {
     rules: Rules,
     search: Search,
     /// The candidates a tour has yet to visit (kept to reuse its buffer).
-    left: Vec<bool>,
+    candidates: Candidates,
 }
 
 impl Dfs {
@@ -206,14 +207,11 @@ impl Dfs {
     /// have doors in U: visit them, nearest first, looking for the free end.
     fn tour(&mut self, robot: &mut Robot, e: Half) -> Result<(), Halt> {
         let (map, on_stack) = (&self.map, &self.on_stack);
-        let left = &mut self.left;
         let (identify, degree) = (self.rules.identify, robot.degree());
-        left.clear();
-        left.extend(
-            (0..map.n())
-                .map(|v| !on_stack[v] && map.has_open(v) && (!identify || map.degree(v) == degree)),
-        );
-        if !left.contains(&true) {
+        let of = self.candidates.fill(map, |v| {
+            !on_stack[v] && (!identify || map.degree(v) == degree)
+        });
+        if of == 0 {
             // No candidate of v_u's degree (`bounded+` only): v_u is new.
             self.new_vertex(robot, e);
             return robot.note(Event::NonLoop {
@@ -224,9 +222,9 @@ impl Dfs {
         self.back_to_x(robot, e)?;
         while let Some(y) = self
             .search
-            .nearest(&self.map, self.pose.at, |v| self.left[v])
+            .nearest(&self.map, self.pose.at, |v| self.candidates.is_left(v))
         {
-            self.left[y] = false;
+            self.candidates.visited(y);
             robot.note(Event::Visit { v: y as u32 })?;
             self.search
                 .go_to(robot, &self.map, &mut self.pose, y, Intent::Validate)?;
