@@ -155,7 +155,7 @@ fn expected(tok: &str) -> &'static str {
         "loop" => "expected `loop:V.DOOR=V.DOOR`",
         "recognise" => "expected `recognise:V`",
         _ => {
-            "a crossing is e/t/v/r/w followed by a door number (e.g. `t2`); see `Traces` in the README for the rest"
+            "a crossing is e/t/v/r/w followed by a door number (e.g. `t2`); see `Traces` in docs/guide.md for the rest"
         }
     }
 }

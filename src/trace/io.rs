@@ -41,7 +41,7 @@ struct Header {
 }
 
 const HEAD: &str = "// A clew trace. `clew trace info FILE` summarises it, `clew verify FILE` \
-reruns it; the event tokens are explained in README.md, section Traces.\n";
+reruns it; the event tokens are explained in docs/guide.md, section Traces.\n";
 
 /// The trace as RON text (deterministic: the same trace, the same bytes).
 pub fn to_string(trace: &Trace) -> String {
