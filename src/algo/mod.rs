@@ -1,6 +1,6 @@
 //! The paper's mapping algorithms. Each receives only a [`Robot`] and returns
 //! its map S; nothing in this module may name `crate::world` or read ground
-//! truth (a test in `tests/architecture.rs` checks the imports).
+//! truth (a test in `tests/it/architecture.rs` checks the imports).
 
 pub mod map;
 pub mod nav;

@@ -30,6 +30,7 @@ mod iso;
 mod map_layout;
 mod mutation_fuzz;
 mod proptest_maps;
+mod readme;
 mod reference_counts;
 mod replay_core;
 mod replay_every_algorithm;

@@ -6,7 +6,7 @@
 //! failure names a case that reproduces.
 //!
 //! Ignored by default (about a minute on two cores):
-//! `cargo test --release --test mutation_fuzz -- --ignored --nocapture`;
+//! `cargo test --release --test it mutation_fuzz -- --ignored --nocapture`;
 //! `CLEW_FUZZ_CASES=N` changes the count per parser.
 
 use rand_chacha::ChaCha8Rng;

@@ -1,6 +1,6 @@
 //! The scenarios shipped in `scenarios/`: all valid, each what its name says,
 //! the built-in one available from the library, and the lattice hole rule
-//! exactly as the README documents it.
+//! exactly as docs/guide.md documents it.
 
 use clew::scenario::{self, Scenario, WorldSpec};
 use rand_chacha::ChaCha8Rng;
@@ -116,7 +116,7 @@ fn explicit_embedding_rebuilds_the_same_world() {
     }
 }
 
-/// The README's hole rule, written again independently of src/scenario/holes.rs.
+/// The hole rule of docs/guide.md, written again independently of src/scenario/holes.rs.
 fn documented_holes(rows: usize, cols: usize, fraction: f64, seed: u64) -> Vec<usize> {
     let n = rows * cols;
     let k = (fraction * n as f64).round() as usize;

@@ -2,7 +2,7 @@
 //! `traces/`. Each is regenerated and compared byte for byte, then verified.
 //!
 //! After an intended change of the format or of an algorithm's events:
-//!     CLEW_REGEN=1 cargo test --test trace_golden
+//!     CLEW_REGEN=1 cargo test --test it trace_golden
 //! rewrites them (review the diff before committing).
 
 use clew::algo::{ALGORITHMS, Choice};
