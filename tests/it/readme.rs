@@ -345,3 +345,80 @@ fn the_ellipsis_stands_for_any_text() {
     assert_eq!(expected_code("clew x    # exit 2"), 2);
     assert_eq!(expected_code("clew x"), 0);
 }
+
+/// GitHub's anchor for a heading: lower case, punctuation dropped, spaces
+/// turned into hyphens.
+fn anchor(heading: &str) -> String {
+    heading
+        .trim()
+        .to_lowercase()
+        .chars()
+        .filter(|c| c.is_alphanumeric() || matches!(c, ' ' | '-' | '_'))
+        .map(|c| if c == ' ' { '-' } else { c })
+        .collect()
+}
+
+/// The text of `doc` outside code blocks, where links and headings live.
+fn prose(doc: &str) -> Vec<&str> {
+    let mut fenced = false;
+    doc.lines()
+        .filter(|l| {
+            if l.starts_with("```") {
+                fenced = !fenced;
+                return false;
+            }
+            !fenced
+        })
+        .collect()
+}
+
+/// Moving a section breaks links silently; every relative link and anchor in
+/// the README and docs/ must lead somewhere.
+#[test]
+fn every_link_in_the_readme_and_docs_resolves() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut docs = vec![root.join("README.md")];
+    for e in std::fs::read_dir(root.join("docs")).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().is_some_and(|x| x == "md") {
+            docs.push(p);
+        }
+    }
+    let anchors = |path: &Path| -> Vec<String> {
+        let text = std::fs::read_to_string(path).unwrap();
+        prose(&text)
+            .into_iter()
+            .filter(|l| l.starts_with('#'))
+            .map(|l| anchor(l.trim_start_matches('#')))
+            .collect()
+    };
+    let mut broken = Vec::new();
+    for doc in &docs {
+        let text = std::fs::read_to_string(doc).unwrap();
+        for line in prose(&text) {
+            for (i, _) in line.match_indices("](") {
+                let rest = &line[i + 2..];
+                let Some(end) = rest.find(')') else { continue };
+                let link = &rest[..end];
+                if link.contains("://") || link.starts_with("mailto:") {
+                    continue;
+                }
+                let (file, frag) = link.split_once('#').unwrap_or((link, ""));
+                let target = if file.is_empty() {
+                    doc.clone()
+                } else {
+                    doc.parent().unwrap().join(file)
+                };
+                if !target.exists() {
+                    broken.push(format!("{}: {link}: no such file", doc.display()));
+                } else if !frag.is_empty()
+                    && target.extension().is_some_and(|x| x == "md")
+                    && !anchors(&target).iter().any(|a| a == frag)
+                {
+                    broken.push(format!("{}: {link}: no such heading", doc.display()));
+                }
+            }
+        }
+    }
+    assert!(broken.is_empty(), "{}", broken.join("\n"));
+}
