@@ -71,6 +71,7 @@ pub fn run(args: RunArgs) -> CliResult {
         None => &mut NullSink,
     };
     let outcome = clew::run::run(&scenario.world, &choice, args.max_crossings, sink);
+    let mut saved = None;
     if let Some(out) = &args.trace_out {
         let trace = Trace::from_run(
             &scenario.spec,
@@ -81,12 +82,16 @@ pub fn run(args: RunArgs) -> CliResult {
         );
         let events = trace.events.len();
         clew::trace::save_checked(out, &trace, args.force).map_err(Failure::write)?;
-        super::wrote(out, &format!("{events} events"));
+        saved = Some((out, events));
     }
     if args.json {
         println!("{}", json(&scenario.spec.name, &choice, &outcome));
     } else {
         print!("{}", table(&scenario.spec.name, &choice, &outcome));
+    }
+    // Confirmations after the summary, the trace's and the map's alike.
+    if let Some((out, events)) = saved {
+        super::wrote(out, &format!("{events} events"));
     }
     if let (Some(out), Some(map)) = (&args.map_out, &outcome.map) {
         write_atomic(out, &Exchange::from_map(map).to_json(), args.force)?;
