@@ -3,7 +3,7 @@
 
 use super::{CliResult, Failure};
 use clap::{Args, ValueEnum};
-use clew::experiment::{self, Config, Error, Progress, Report, Which};
+use clew::experiment::{self, Config, Error, Progress, Report, Rows, Shard, Which};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -19,6 +19,9 @@ pub enum Target {
     /// Beyond the paper: each algorithm beside its improved twin.
     Compare,
     All,
+    /// Join the shard files of `--shard` runs (in the directories given)
+    /// into the files one unsharded run writes.
+    Merge,
 }
 
 /// The long help (set on the subcommand in `cli/mod.rs`).
@@ -80,6 +83,14 @@ pub struct ExperimentArgs {
     /// Fail a run that needs more crossings than this.
     #[arg(long)]
     max_crossings: Option<u64>,
+    /// Run only slice I of N of the sweep (1 <= I <= N) and write
+    /// SERIES.shard-I-of-N.csv into --out; `clew experiment merge` joins
+    /// the N slices into the files of an unsharded run, byte for byte.
+    #[arg(long, value_name = "I/N")]
+    shard: Option<String>,
+    /// For `merge`: the directories holding the shard files.
+    #[arg(value_name = "DIR")]
+    dirs: Vec<PathBuf>,
 }
 
 /// Parses `3..20,25` into the listed numbers (ranges inclusive).
@@ -203,7 +214,23 @@ impl Bars {
 }
 
 pub fn run(args: ExperimentArgs) -> CliResult {
-    let cfg = config(&args)?;
+    if args.which == Target::Merge {
+        return merge(&args);
+    }
+    if !args.dirs.is_empty() {
+        return Err(Failure::input(format!(
+            "unexpected argument {}: only `clew experiment merge` takes directories",
+            clew::text::path(&args.dirs[0])
+        )));
+    }
+    let mut cfg = config(&args)?;
+    let shard = match &args.shard {
+        Some(s) => Some(Shard::parse(s).map_err(Failure::input)?),
+        None => None,
+    };
+    if let Some(shard) = shard {
+        cfg.rows = Rows::shard(shard);
+    }
     let which: Vec<Which> = match args.which {
         Target::Fig4a => vec![Which::Fig4a],
         Target::Fig4b => vec![Which::Fig4b],
@@ -211,19 +238,108 @@ pub fn run(args: ExperimentArgs) -> CliResult {
         Target::Table1 => vec![Which::Table1],
         Target::Compare => vec![Which::Compare],
         Target::All => Which::ALL.to_vec(),
+        Target::Merge => unreachable!("merge returned above"),
     };
-    // Refuse before spending minutes, not after: every file of the set.
-    let names: Vec<String> = which.iter().flat_map(|w| w.outputs()).collect();
-    experiment::check_all(&args.out, &names, args.force).map_err(Failure::input)?;
-    let jobs = match args.jobs {
+    if let Some(shard) = shard {
+        return run_shard(&args, &cfg, shard, &which);
+    }
+    execute(&args, &cfg, &which)
+}
+
+/// The name a series set goes by in shard files.
+fn series_name(which: &[Which]) -> &'static str {
+    match which {
+        [one] => one.name(),
+        _ => "all",
+    }
+}
+
+/// Runs one slice and writes its shard file, nothing else.
+fn run_shard(args: &ExperimentArgs, cfg: &Config, shard: Shard, which: &[Which]) -> CliResult {
+    let name = shard.file_name(series_name(which));
+    experiment::check_all(&args.out, std::slice::from_ref(&name), args.force)
+        .map_err(Failure::input)?;
+    let pool = pool(args.jobs)?;
+    let started = Instant::now();
+    pool.install(|| -> Result<(), Error> {
+        if which.len() > 1 {
+            experiment::run_all(cfg, &experiment::quiet, &mut |_| Ok(()))?;
+        } else {
+            experiment::run(which[0], cfg, &experiment::quiet)?;
+        }
+        Ok(())
+    })
+    .map_err(failure)?;
+    let text = experiment::shard_file(series_name(which), cfg).map_err(Failure::failed)?;
+    let path = args.out.join(&name);
+    clew::fsio::write_atomic(&path, text.as_bytes(), args.force).map_err(Failure::write)?;
+    eprintln!(
+        "shard {}/{}: {} runs in {:.2} s",
+        shard.index,
+        shard.count,
+        text.lines().count().saturating_sub(2),
+        started.elapsed().as_secs_f64()
+    );
+    println!("{}", clew::text::path(&path));
+    Ok(())
+}
+
+/// Reads every shard file in `args.dirs` and writes what the unsharded run
+/// would have written into --out.
+fn merge(args: &ExperimentArgs) -> CliResult {
+    if args.dirs.is_empty() {
+        return Err(Failure::input(
+            "merge needs the directories the shards wrote: clew experiment merge DIR...",
+        ));
+    }
+    let mut files = Vec::new();
+    for dir in &args.dirs {
+        let entries = std::fs::read_dir(dir).map_err(|e| {
+            Failure::input(format!(
+                "{}: cannot read the directory: {e}",
+                clew::text::path(dir)
+            ))
+        })?;
+        let mut names: Vec<PathBuf> = entries
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| {
+                p.file_name()
+                    .and_then(|n| n.to_str())
+                    .is_some_and(|n| n.contains(".shard-") && n.ends_with(".csv"))
+            })
+            .collect();
+        names.sort();
+        for p in names {
+            let bytes = clew::fsio::read_limited(&p, 1 << 30).map_err(Failure::input)?;
+            let text = String::from_utf8(bytes)
+                .map_err(|_| Failure::input(format!("{}: not UTF-8 text", clew::text::path(&p))))?;
+            files.push((clew::text::path(&p), text));
+        }
+    }
+    let (which, cfg) = experiment::merge_shards(&files).map_err(Failure::input)?;
+    execute(args, &cfg, &which)
+}
+
+fn pool(jobs: Option<usize>) -> Result<rayon::ThreadPool, Failure> {
+    let jobs = match jobs {
         Some(0) => return Err(Failure::input("--jobs 0: use at least 1 worker thread")),
         Some(j) => j.min(256),
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
-    let pool = rayon::ThreadPoolBuilder::new()
+    rayon::ThreadPoolBuilder::new()
         .num_threads(jobs)
         .build()
-        .map_err(Failure::failed)?;
+        .map_err(Failure::failed)
+}
+
+/// Runs (or, merged, re-reads) the series and writes their files.
+fn execute(args: &ExperimentArgs, cfg: &Config, which: &[Which]) -> CliResult {
+    let cfg = cfg.clone();
+    // Refuse before spending minutes, not after: every file of the set.
+    let names: Vec<String> = which.iter().flat_map(|w| w.outputs()).collect();
+    experiment::check_all(&args.out, &names, args.force).map_err(Failure::input)?;
+    let pool = pool(args.jobs)?;
+    let jobs = pool.current_num_threads();
     let bars = Bars {
         on: std::io::stderr().is_terminal(),
         bar: Mutex::new(None),

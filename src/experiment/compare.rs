@@ -2,7 +2,7 @@
 //! improved twin, on the Figure 4a, 4b and 5 worlds, with the ratio of
 //! crossings (improved total / paper total) per world.
 
-use super::exec::{Job, Lattice, build_all, choose, execute};
+use super::exec::{Job, Lattice, build_all, choose, execute, execute_everywhere};
 use super::fig5::auto_lengths;
 use super::plot::{Chart, Point, Series};
 use super::record::Row;
@@ -161,7 +161,7 @@ pub fn run(cfg: &Config, progress: OnProgress) -> Result<Compare, Error> {
         what: "compare fig5 (circumference)",
         runs: jobs.len(),
     });
-    let deepest = execute(&worlds, &jobs, cfg, progress)?
+    let deepest = execute_everywhere(&worlds, &jobs, cfg, progress)?
         .iter()
         .map(|r| r.max_laid)
         .max()

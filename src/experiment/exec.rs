@@ -1,6 +1,7 @@
 //! Running many (world, algorithm) jobs in parallel, each checked correct.
 
 use super::record::{Row, lattice_name, lattice_spec};
+use super::shard::{Rows, key};
 use super::{Config, Error, OnProgress, Progress};
 use crate::algo::Choice;
 use crate::body::{Halt, Sink, StringLength};
@@ -106,15 +107,88 @@ pub fn execute(
     cfg: &Config,
     progress: OnProgress,
 ) -> Result<Vec<Row>, Error> {
+    execute_where(worlds, jobs, cfg, progress, false)
+}
+
+/// [`execute`] for the runs that decide the shape of a sweep (Figure 5's
+/// string lengths): every shard makes them all, so that every shard builds
+/// the same sweep.
+pub fn execute_everywhere(
+    worlds: &[(Lattice, Arc<World>)],
+    jobs: &[Job],
+    cfg: &Config,
+    progress: OnProgress,
+) -> Result<Vec<Row>, Error> {
+    execute_where(worlds, jobs, cfg, progress, true)
+}
+
+fn execute_where(
+    worlds: &[(Lattice, Arc<World>)],
+    jobs: &[Job],
+    cfg: &Config,
+    progress: OnProgress,
+    everywhere: bool,
+) -> Result<Vec<Row>, Error> {
     let results: Vec<Result<Row, Error>> = jobs
         .par_iter()
         .map(|job| {
-            let r = run_one(&worlds[job.world], job, cfg);
+            let world = &worlds[job.world];
+            let r = match &cfg.rows {
+                Rows::Run => run_one(world, job, cfg),
+                Rows::Shard { shard, kept } => {
+                    let stand_in = placeholder(world, job);
+                    let k = key(&stand_in);
+                    if everywhere || shard.owns(&k) {
+                        let r = run_one(world, job, cfg);
+                        if let Ok(row) = &r {
+                            kept.lock()
+                                .unwrap_or_else(|e| e.into_inner())
+                                .insert(k, row.clone());
+                        }
+                        r
+                    } else {
+                        Ok(stand_in)
+                    }
+                }
+                Rows::Merged(rows) => {
+                    let k = key(&placeholder(world, job));
+                    rows.get(&k).cloned().ok_or_else(|| {
+                        Error::Config(format!(
+                            "the shards hold no run {k}: were they made with other options?"
+                        ))
+                    })
+                }
+            };
             progress(Progress::Run);
             r
         })
         .collect();
     results.into_iter().collect()
+}
+
+/// The row of a job a shard does not make: its identity and world size,
+/// and one crossing, so that the summaries a sharded run still computes
+/// (and never writes: only its shard file is) meet no empty series or
+/// log of zero.
+fn placeholder(world: &(Lattice, Arc<World>), job: &Job) -> Row {
+    let (lat, w) = world;
+    Row {
+        scenario: lattice_name(lat.rows, lat.cols, lat.holes),
+        rows: lat.rows,
+        cols: lat.cols,
+        holes: lat.holes,
+        seed: lat.seed,
+        algorithm: job.algorithm.to_string(),
+        length: job.length,
+        n: w.n(),
+        m: w.m(),
+        costs: crate::event::Costs {
+            explore: 1,
+            ..Default::default()
+        },
+        max_laid: 0,
+        correct: true,
+    }
 }
 
 fn run_one(world: &(Lattice, Arc<World>), job: &Job, cfg: &Config) -> Result<Row, Error> {

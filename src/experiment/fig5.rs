@@ -8,7 +8,7 @@
 //! segments out at once in its `circumference` run), chooses lengths up to
 //! past it, and checks the claim.
 
-use super::exec::{Job, Lattice, build_all, choose, execute};
+use super::exec::{Job, Lattice, build_all, choose, execute, execute_everywhere};
 use super::fig4::fmt_count;
 use super::plot::{Chart, Point, Series};
 use super::record::{Row, write_csv};
@@ -58,7 +58,7 @@ pub fn run(cfg: &Config, progress: OnProgress) -> Result<Fig5, Error> {
         what: "fig5 (circumference)",
         runs: jobs.len(),
     });
-    let circumference = execute(&worlds, &jobs, cfg, progress)?;
+    let circumference = execute_everywhere(&worlds, &jobs, cfg, progress)?;
     let deepest = circumference.iter().map(|r| r.max_laid).max().unwrap_or(1);
     let lengths = match &cfg.lengths {
         Some(ls) => {

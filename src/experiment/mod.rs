@@ -17,6 +17,7 @@ mod fig5;
 mod files;
 mod plot;
 mod record;
+mod shard;
 mod stats;
 mod table1;
 
@@ -27,6 +28,7 @@ pub use fig5::Fig5;
 pub use files::{Output, check_all, existing, write_all};
 pub use plot::{Chart, Point, Series};
 pub use record::{HEADER, Row, lattice_spec, parse_csv, write_csv};
+pub use shard::{Rows, Shard, merge as merge_shards, shard_file};
 pub use stats::{loglog_slope, mean_se};
 pub use table1::{Fit, Table1};
 
@@ -71,7 +73,7 @@ impl Which {
 
 /// What to run. [`Config::paper`] is the default sweep, [`Config::quick`] a
 /// small one for tests.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Config {
     /// Lattice sides k (k × k) for Figure 4.
     pub sizes: Vec<usize>,
@@ -92,6 +94,10 @@ pub struct Config {
     pub algorithms: Option<Vec<String>>,
     /// A run that needs more crossings than this fails the experiment.
     pub max_crossings: u64,
+    /// Where the rows come from: runs made here, a shard's slice of them,
+    /// or the merged slices (`shard`). Not part of the sweep.
+    #[serde(skip)]
+    pub rows: Rows,
 }
 
 impl Config {
@@ -110,6 +116,7 @@ impl Config {
             seed: 1,
             algorithms: None,
             max_crossings: 200_000_000,
+            rows: Rows::Run,
         }
     }
 

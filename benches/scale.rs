@@ -1,0 +1,197 @@
+//! Costs against the size of the work (issue 13), each beside a baseline
+//! measured in the same run, medians of CLEW_BENCH_REPS (default 3):
+//!
+//! - **degree**: per-crossing time of every algorithm on a star of
+//!   CLEW_STAR leaves (default 10^6) against the same algorithm on a
+//!   200 × 200 lattice, both over at most 10^7 crossings (`max_crossings`).
+//!   The algorithms whose hypotheses per crossing grow with the degree
+//!   (MODEL.md §5: fixed-epsilon, fixed-epsilon+, fixed-marker) run on a
+//!   star of at most 2000 leaves and are judged per hypothesis tested.
+//! - **replay**: a knots-door run on a cycle of 10^6 vertices recorded,
+//!   then replayed through a `Timeline` (what verify and the stepper do),
+//!   and the seek to a step near the end.
+//! - **import**: a planar_code file of two vertices joined by 10^6
+//!   parallel edges.
+//!
+//! `cargo bench --bench scale` (CLEW_BENCH_ONLY=NAME for one algorithm).
+
+use clew::algo::{ALGORITHMS, Choice};
+use clew::body::NullSink;
+use clew::event::Event;
+use clew::replay::Timeline;
+use clew::world::{self, World};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+const MAX: u64 = 10_000_000;
+
+fn reps() -> usize {
+    std::env::var("CLEW_BENCH_REPS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(3)
+        .max(1)
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// A star: the start at the hub, `leaves` corridors out.
+fn star(leaves: usize) -> World {
+    let edges: Vec<(usize, usize)> = (1..=leaves).map(|i| (0, i)).collect();
+    let mut rotation = vec![(0..leaves).collect::<Vec<_>>()];
+    rotation.extend((0..leaves).map(|i| vec![i]));
+    world::from_rotation(leaves + 1, &edges, &rotation, 0, 0).expect("a star")
+}
+
+/// (ns per crossing, ns per hypothesis, crossings, hypotheses), medians.
+fn rate(world: &Arc<World>, choice: &Choice) -> (f64, f64, u64, u64) {
+    let mut per_crossing = Vec::new();
+    let mut per_hypothesis = Vec::new();
+    let (mut crossings, mut hypotheses) = (0, 0);
+    for _ in 0..reps() {
+        let t = Instant::now();
+        let out = clew::run::run(world, choice, Some(MAX), &mut NullSink);
+        let ns = t.elapsed().as_nanos() as f64;
+        crossings = out.costs.total();
+        hypotheses = out.hypotheses;
+        per_crossing.push(ns / crossings.max(1) as f64);
+        per_hypothesis.push(ns / hypotheses.max(1) as f64);
+    }
+    (
+        median(per_crossing),
+        median(per_hypothesis),
+        crossings,
+        hypotheses,
+    )
+}
+
+fn degree() {
+    let leaves: usize = std::env::var("CLEW_STAR")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1_000_000);
+    let lattice = Arc::new(world::lattice(200, 200, &vec![true; 200 * 200]).expect("a lattice"));
+    let star_big = Arc::new(star(leaves));
+    // Their hypotheses per augmentation grow with the hub's degree
+    // (2·10^8 of them on 2·10^4 leaves), whatever the crossing cap: a
+    // smaller star, judged per hypothesis.
+    let small = leaves.min(2_000);
+    let star_small = Arc::new(star(small));
+    println!(
+        "degree: star of {leaves} leaves against a 200×200 lattice, at most {MAX} crossings, median of {}",
+        reps()
+    );
+    println!(
+        "{:<18} {:>11} {:>11} {:>7} {:>13} {:>13} {:>7}",
+        "algorithm", "lattice ns/x", "star ns/x", "ratio", "lattice ns/h", "star ns/h", "ratio"
+    );
+    let only = std::env::var("CLEW_BENCH_ONLY").ok();
+    for a in ALGORITHMS {
+        if only.as_deref().is_some_and(|o| o != a.name) {
+            continue;
+        }
+        let choice = Choice::new(a.name, a.takes_length.then_some(64)).expect("registered");
+        let (l, lh, _, lhyp) = rate(&lattice, &choice);
+        let per_degree = matches!(a.name, "fixed-epsilon" | "fixed-epsilon+" | "fixed-marker");
+        let star = if per_degree { &star_small } else { &star_big };
+        let (s, sh, sx, shyp) = rate(star, &choice);
+        let per_h = |ns: f64, h: u64| {
+            if h == 0 {
+                "-".to_string()
+            } else {
+                format!("{ns:.1}")
+            }
+        };
+        let h_ratio = if lhyp > 0 && shyp > 0 {
+            format!("{:.2}", sh / lh)
+        } else {
+            "-".into()
+        };
+        println!(
+            "{:<18} {:>11.1} {:>11.1} {:>7.2} {:>13} {:>13} {:>7}   ({sx} crossings, {shyp} hypotheses on a star of {} leaves)",
+            choice.label(),
+            l,
+            s,
+            s / l,
+            per_h(lh, lhyp),
+            per_h(sh, shyp),
+            h_ratio,
+            star.n() - 1
+        );
+    }
+}
+
+fn replay() {
+    let world = Arc::new(world::cycle(1_000_000).expect("a cycle"));
+    let choice = Choice::new("knots-door", None).expect("registered");
+    let (mut run_ms, mut replay_ms, mut seek_ms) = (Vec::new(), Vec::new(), Vec::new());
+    let mut events_len = 0;
+    for _ in 0..reps() {
+        let t = Instant::now();
+        let mut events: Vec<Event> = Vec::new();
+        let out = clew::run::run(&world, &choice, None, &mut events);
+        run_ms.push(ms(t.elapsed()));
+        assert!(out.correct());
+        events_len = events.len();
+        let t = Instant::now();
+        let timeline = Timeline::from_events(Arc::clone(&world), choice.string(), events)
+            .expect("a recorded run replays");
+        replay_ms.push(ms(t.elapsed()));
+        let t = Instant::now();
+        let at = timeline.step_position(timeline.crossing_count() * 9 / 10);
+        let state = timeline.at(at);
+        seek_ms.push(ms(t.elapsed()));
+        assert_eq!(state.applied() as usize, at);
+    }
+    let (r, p, s) = (median(run_ms), median(replay_ms), median(seek_ms));
+    println!(
+        "replay: knots-door on a 10^6 cycle, {events_len} events: run recorded {r:.0} ms, replay {p:.0} ms ({:.2}× the run), seek to 90 % {s:.1} ms",
+        p / r
+    );
+}
+
+fn import() {
+    let d = 1_000_000;
+    let mut bytes = b">>planar_code<<".to_vec();
+    bytes.push(2);
+    bytes.extend(std::iter::repeat_n(2u8, d));
+    bytes.push(0);
+    bytes.extend(std::iter::repeat_n(1u8, d));
+    bytes.push(0);
+    let mut times = Vec::new();
+    for _ in 0..reps() {
+        let t = Instant::now();
+        let graphs = clew::scenario::planar_code::parse(&bytes, "bench").expect("parses");
+        let spec = graphs[0].to_spec("bench", "two rooms, 10^6 corridors");
+        assert!(spec.is_ok());
+        times.push(ms(t.elapsed()));
+    }
+    println!(
+        "import: planar_code, 2 vertices and {d} parallel edges: {:.0} ms",
+        median(times)
+    );
+}
+
+fn ms(d: Duration) -> f64 {
+    d.as_secs_f64() * 1e3
+}
+
+fn main() {
+    let which: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    let wants = |w: &str| which.is_empty() || which.iter().any(|a| a == w);
+    if wants("import") {
+        import();
+    }
+    if wants("replay") {
+        replay();
+    }
+    if wants("degree") {
+        degree();
+    }
+}
