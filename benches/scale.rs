@@ -60,7 +60,11 @@ fn rate(world: &Arc<World>, choice: &Choice) -> (f64, f64, u64, u64) {
     let timed = |cap: u64| {
         let t = Instant::now();
         let out = clew::run::run(world, choice, Some(cap), &mut NullSink);
-        (t.elapsed().as_nanos() as f64, out.costs.total(), out.hypotheses)
+        (
+            t.elapsed().as_nanos() as f64,
+            out.costs.total(),
+            out.hypotheses,
+        )
     };
     let mut per_crossing = Vec::new();
     let mut per_hypothesis = Vec::new();

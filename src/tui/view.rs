@@ -15,6 +15,9 @@ pub struct WorldView {
     pub follow: bool,
     /// Map numbers beside the vertices of S.
     pub labels: bool,
+    /// Zoomed out all the way on a grid world too large for the pane: the
+    /// whole world on the canvas instead of the grid around the robot.
+    pub overview: bool,
 }
 
 impl Default for WorldView {
@@ -24,6 +27,7 @@ impl Default for WorldView {
             centre: None,
             follow: true,
             labels: true,
+            overview: false,
         }
     }
 }

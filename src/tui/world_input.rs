@@ -23,10 +23,12 @@ impl App {
         let (scene, frame) = world::frame_in(self, self.world_area());
         let view = &mut self.world_view;
         match action {
+            Action::ZoomIn if view.overview => view.overview = false,
             Action::ZoomIn => view.zoom_in(scene.robot),
+            Action::ZoomOut if frame.around => view.overview = true,
             Action::ZoomOut => view.zoom_out(),
             Action::Pan(dx, dy) => {
-                if view.zoom == 0 {
+                if view.zoom == 0 && !frame.around {
                     view.zoom_in(scene.robot);
                 }
                 // A quarter of the pane per press.
@@ -91,10 +93,16 @@ impl App {
                         let (ux, uy) = frame.per_cell();
                         let (w, h) = (f64::from(frame.area.width), f64::from(frame.area.height));
                         let point = (c.0 + (cx - w / 2.0) * ux, c.1 - (cy - h / 2.0) * uy);
-                        if view.zoom > 0 || scene.robot.is_some() {
-                            view.follow = false;
+                        if view.overview {
+                            view.overview = false;
+                        } else {
+                            if view.zoom > 0 || scene.robot.is_some() {
+                                view.follow = false;
+                            }
+                            view.zoom_in(Some(point));
                         }
-                        view.zoom_in(Some(point));
+                    } else if frame.around {
+                        view.overview = true;
                     } else {
                         view.zoom_out();
                     }
@@ -122,7 +130,7 @@ impl App {
                         -(f64::from(at.x) - f64::from(from.x)) * ux,
                         (f64::from(at.y) - f64::from(from.y)) * uy,
                     );
-                    if self.world_view.zoom == 0 {
+                    if self.world_view.zoom == 0 && !frame.around {
                         self.world_view.zoom_in(Some(frame.centre()));
                     }
                     self.world_view.pan(frame.centre(), d);

@@ -78,17 +78,31 @@ fn lattices_are_drawn_on_the_grid_with_every_edge_visible() {
         let length = (algo == "bounded").then_some(4);
         let mut app = recorded(shipped(name), algo, length);
         for (w, h) in [(80, 24), (100, 30), (120, 40), (160, 50), (200, 60)] {
+            app.resize(Rect::new(0, 0, w, h));
             for step in [0, 40, usize::MAX] {
                 app.go_to_step(step);
                 let m = app.observer().world().m();
-                let (scene, fr) = frame_in(&app, world_area(&app, w, h));
-                if fr.mode == frame::Mode::Grid {
-                    let checked = assert_every_edge_drawn(&app, w, h);
+                let (_, fr) = frame_in(&app, world_area(&app, w, h));
+                assert_eq!(
+                    fr.mode,
+                    frame::Mode::Grid,
+                    "{name} at {w}×{h}: a lattice opens on the grid"
+                );
+                let checked = assert_every_edge_drawn(&app, w, h);
+                if !fr.around {
                     assert_eq!(checked, m, "{name} at {w}×{h}: not every edge fits");
                     continue;
                 }
-                // Only a lattice too large for the densest grid goes on the
-                // canvas, and one zoom brings it onto the grid.
+                // Around the robot: only a lattice too large for the densest
+                // grid, whose whole (Z) is on the canvas; z comes back.
+                assert!(checked > 0, "{name} at {w}×{h}: no edge in view");
+                app.update(Action::ZoomOut);
+                let (scene, fr) = frame_in(&app, world_area(&app, w, h));
+                assert_eq!(
+                    fr.mode,
+                    frame::Mode::Canvas,
+                    "{name} at {w}×{h}: Z shows the whole"
+                );
                 let (xs, ys): (Vec<f64>, Vec<f64>) = scene.vertices.iter().map(|v| v.at).unzip();
                 let span = |v: &[f64]| {
                     v.iter().cloned().fold(f64::MIN, f64::max)
@@ -101,8 +115,11 @@ fn lattices_are_drawn_on_the_grid_with_every_edge_visible() {
                     "{name} fits the grid at {w}×{h} but was drawn on the canvas"
                 );
                 app.update(Action::ZoomIn);
-                assert!(assert_every_edge_drawn(&app, w, h) > 0);
-                app.update(Action::ZoomOut);
+                let (_, fr) = frame_in(&app, world_area(&app, w, h));
+                assert!(
+                    fr.around && fr.mode == frame::Mode::Grid,
+                    "{name}: z is the grid again"
+                );
             }
         }
     }
@@ -215,8 +232,16 @@ fn a_large_lattice_zooms_into_the_grid_around_the_robot() {
     let mut app = recorded(shipped("lattice-20x20"), "knots-door", None);
     app.go_to_step(300);
     let (w, h) = (120, 40);
+    app.resize(Rect::new(0, 0, w, h));
+    // It opens on the grid around the robot (the whole, on the canvas, is
+    // one Z away), and z zooms further in from there.
     let (_, fr) = frame_in(&app, world_area(&app, w, h));
-    assert_eq!(fr.mode, frame::Mode::Canvas, "20×20 does not fit whole");
+    assert!(fr.around, "20×20 does not fit whole");
+    assert!(assert_every_edge_drawn(&app, w, h) > 60);
+    app.update(Action::ZoomOut);
+    let (_, fr) = frame_in(&app, world_area(&app, w, h));
+    assert_eq!(fr.mode, frame::Mode::Canvas);
+    app.update(Action::ZoomIn);
     app.update(Action::ZoomIn);
     let checked = assert_every_edge_drawn(&app, w, h);
     assert!(checked > 60, "only {checked} edges in view");

@@ -34,6 +34,10 @@ pub struct Frame {
     /// The cell (relative to the area) of world point (0, 0).
     ox: f64,
     oy: f64,
+    /// Zoomed out all the way, yet showing the grid around the robot: the
+    /// world lies on a grid too large for the pane, and a lattice reads
+    /// better as a crisp part than as a blurred whole (`Z` shows the whole).
+    pub around: bool,
 }
 
 impl Frame {
@@ -150,7 +154,9 @@ pub fn frame(scene: &Scene, area: Rect, view: &WorldView) -> Frame {
     let (x0, x1, y0, y1) = bounds(scene);
     let (w, h) = (f64::from(area.width), f64::from(area.height));
     let zoom = usize::from(view.zoom);
-    let centre = if zoom == 0 {
+    let around = zoom == 0 && fit.is_none() && grid && !view.overview;
+    let whole = zoom == 0 && !around;
+    let centre = if whole {
         ((x0 + x1) / 2.0, (y0 + y1) / 2.0)
     } else if view.follow
         && let Some(r) = scene.robot
@@ -165,13 +171,13 @@ pub fn frame(scene: &Scene, area: Rect, view: &WorldView) -> Frame {
     // too big for the grid starts on the canvas and zooms into the grid.
     let grid_level = match fit {
         Some(f) => Some((f + zoom).min(GRID_SPACINGS.len() - 1)),
-        None if grid && zoom > 0 => Some(zoom.min(GRID_SPACINGS.len() - 1)),
+        None if grid && (zoom > 0 || around) => Some(zoom.min(GRID_SPACINGS.len() - 1)),
         None => None,
     };
     if let Some(level) = grid_level {
         let (sx, sy) = GRID_SPACINGS[level];
         let (sx, sy) = (f64::from(sx) / gx, f64::from(sy) / gy);
-        let (ox, oy) = if zoom == 0 {
+        let (ox, oy) = if whole {
             let span_x = (x1 - x0) * sx + 1.0;
             let span_y = (y1 - y0) * sy + 1.0;
             (
@@ -185,6 +191,36 @@ pub fn frame(scene: &Scene, area: Rect, view: &WorldView) -> Frame {
             let cy = y0 + ((centre.1 - y0) / gy).round() * gy;
             ((w / 2.0).floor() - cx * sx, (h / 2.0).floor() + cy * sy)
         };
+        // Around the robot by default, but never with blank beyond the
+        // world's edge while some of it is out of view: a robot in a corner
+        // shows that corner, not a quarter of empty pane.
+        let (ox, oy) = if around {
+            let (lx, ly) = (
+                scene.vertices.first().map_or(0.0, |v| v.at.0),
+                scene.vertices.first().map_or(0.0, |v| v.at.1),
+            );
+            let snap = |o: f64, step: f64, anchor: f64| {
+                // Keep vertices on whole cells after the shift.
+                o + ((anchor * step + o).round() - (anchor * step + o))
+            };
+            let fit_axis = |o: f64, lo: f64, hi: f64, cells: f64| {
+                // `lo` and `hi` are the world's first and last cell at `o`.
+                if hi - lo + 1.0 <= cells {
+                    o - lo + ((cells - (hi - lo + 1.0)) / 2.0).floor()
+                } else if lo > 0.0 {
+                    o - lo
+                } else if hi < cells - 1.0 {
+                    o + (cells - 1.0 - hi)
+                } else {
+                    o
+                }
+            };
+            let ox = fit_axis(ox, ox + x0 * sx, ox + x1 * sx, w);
+            let oy = fit_axis(oy, oy - y1 * sy, oy - y0 * sy, h);
+            (snap(ox, sx, lx), snap(oy, -sy, ly))
+        } else {
+            (ox, oy)
+        };
         return Frame {
             mode: Mode::Grid,
             area,
@@ -192,6 +228,7 @@ pub fn frame(scene: &Scene, area: Rect, view: &WorldView) -> Frame {
             sy,
             ox,
             oy,
+            around,
         };
     }
     // The canvas: a square in the world stays square on screen.
@@ -215,5 +252,6 @@ pub fn frame(scene: &Scene, area: Rect, view: &WorldView) -> Frame {
         sy,
         ox: (w - 1.0) / 2.0 - centre.0 * sx,
         oy: (h - 1.0) / 2.0 + centre.1 * sy,
+        around: false,
     }
 }

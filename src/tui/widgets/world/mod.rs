@@ -55,8 +55,9 @@ fn block(app: &App, frame: &Frame, width: u16) -> Block<'static> {
     let view = app.world_view();
     let room = usize::from(width).saturating_sub(4);
     let zoom = match view.zoom {
+        0 if frame.around => " · around R, Z: all".to_string(),
         0 if frame.mode == Mode::Canvas && app.view() == View::Truth && app.world_grid_known() => {
-            " · z zooms onto the grid".to_string()
+            " · z: the grid".to_string()
         }
         0 => String::new(),
         z if view.follow => format!(" · zoom {z}, following R"),
