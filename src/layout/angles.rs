@@ -228,6 +228,20 @@ pub fn door_directions(rot: &Rotation, faces: &Faces, theta: &[f64]) -> Vec<Vec<
 /// Positions whose edges best match the directions with unit length
 /// (least squares, vertex 0 at the origin), started from the tree's.
 pub fn fit_positions(rot: &Rotation, dir: &[Vec<f64>]) -> Vec<(f64, f64)> {
+    fit(rot, dir, true)
+}
+
+/// The positions a breadth-first tree from vertex 0 gives, each vertex one
+/// unit from its parent along the edge's direction, with no fitting of the
+/// other edges. On a map of genus > 0 the fit would pull the wrap-around
+/// cycles shut and fold every vertex onto a few points; the tree unfolds
+/// the map instead (a torus lattice into a piece of the plane lattice, each
+/// vertex on a point of its own).
+pub fn tree_positions(rot: &Rotation, dir: &[Vec<f64>]) -> Vec<(f64, f64)> {
+    fit(rot, dir, false)
+}
+
+fn fit(rot: &Rotation, dir: &[Vec<f64>], fitted: bool) -> Vec<(f64, f64)> {
     let n = rot.len();
     let mut pos = vec![(f64::NAN, f64::NAN); n];
     let mut edges: Vec<(usize, usize, f64, f64)> = Vec::new();
@@ -271,6 +285,9 @@ pub fn fit_positions(rot: &Rotation, dir: &[Vec<f64>]) -> Vec<(f64, f64)> {
             }
         }
         origin += 2.0;
+    }
+    if !fitted {
+        return pos;
     }
     let roots: Vec<bool> = {
         let mut r = vec![false; n];

@@ -9,7 +9,7 @@
 //! the new vertices and edges and pulled towards the ideal one by moves that
 //! never change its topology (`plane::safe_move`).
 
-use super::angles::{corner_angles, door_directions, fit_positions};
+use super::angles::{corner_angles, door_directions, fit_positions, tree_positions};
 use super::faces::Faces;
 use super::mover::Mover;
 use super::plane::{self, P};
@@ -85,7 +85,13 @@ impl MapLayout {
         }
         let (theta, turtle, ideal) = tries.swap_remove(clean.unwrap_or(0));
         let clean = clean.is_some();
-        self.pos = if clean {
+        self.pos = if !planar {
+            // Not planar: unfolded along a tree, then crowded vertices
+            // pushed apart; crossings are unavoidable here anyway.
+            let mut pos = tree_positions(rot, &turtle);
+            spread(&mut pos);
+            pos
+        } else if clean {
             ideal
         } else {
             let start = self
@@ -188,6 +194,44 @@ fn clear_leaf(v: usize, p: P, pos: &[P], edges: &[(usize, usize)]) -> bool {
                 || (!plane::cross(q, p, pos[a], pos[b])
                     && plane::seg_dist(p, pos[a], pos[b]) >= room.min(plane::CLEAR))
         })
+}
+
+/// Pushes vertices closer than [`plane::APART`] apart, pair by pair, until
+/// none are (or a bound on the rounds): for drawings with crossings, where
+/// the topology-keeping moves of [`relax`] would refuse most moves.
+/// Deterministic: coincident vertices part along a direction fixed by their
+/// numbers. Quadratic, so only for maps of up to 2000 vertices; larger ones
+/// keep the unfolded tree.
+fn spread(pos: &mut [P]) {
+    let n = pos.len();
+    if n > 2000 {
+        return;
+    }
+    for _ in 0..60 {
+        let mut moved = false;
+        for i in 0..n {
+            for j in i + 1..n {
+                let (dx, dy) = (pos[j].0 - pos[i].0, pos[j].1 - pos[i].1);
+                let d = (dx * dx + dy * dy).sqrt();
+                if d >= plane::APART {
+                    continue;
+                }
+                let (ux, uy) = if d > 1e-9 {
+                    (dx / d, dy / d)
+                } else {
+                    let a = (i * 7 + j * 13) as f64;
+                    (a.cos(), a.sin())
+                };
+                let push = (plane::APART - d) / 2.0 + 1e-3;
+                pos[i] = (pos[i].0 - push * ux, pos[i].1 - push * uy);
+                pos[j] = (pos[j].0 + push * ux, pos[j].1 + push * uy);
+                moved = true;
+            }
+        }
+        if !moved {
+            break;
+        }
+    }
 }
 
 /// Pulls each vertex towards its ideal place, as far as a safe move goes.

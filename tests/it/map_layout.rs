@@ -261,3 +261,29 @@ fn genus_and_crossings_see_what_the_scenarios_are() {
     let square = [(0.0, 0.0), (0.0, 1.0), (1.0, 1.0), (1.0, 0.0)];
     assert_eq!(crossings(&rot, &square), 1);
 }
+
+/// A map of genus > 0 cannot be drawn without crossings, but its vertices
+/// must not merge: the torus's map once folded onto a few points, since a
+/// fit of the door directions pulls its wrap-around cycles shut.
+#[test]
+fn non_planar_maps_keep_their_vertices_apart() {
+    for (name, s) in shipped() {
+        for algo in ["movable-epsilon", "knots-door"] {
+            let maps = maps(&s, algo);
+            let mut layout = MapLayout::new();
+            for rot in &maps {
+                layout.update(rot);
+            }
+            let last = maps.last().unwrap();
+            if genus(last) == 0 {
+                continue;
+            }
+            let pos = layout.positions();
+            assert!(
+                closest(pos) >= 0.5,
+                "{name} {algo}: vertices {:.2} apart in the final map",
+                closest(pos)
+            );
+        }
+    }
+}
