@@ -14,6 +14,7 @@ pub mod export;
 pub mod fsio;
 pub mod iso;
 pub mod layout;
+pub mod remote;
 pub mod replay;
 pub mod ron_text;
 pub mod run;

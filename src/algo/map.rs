@@ -142,6 +142,34 @@ impl Map {
         self.edges += 1;
     }
 
+    /// A map given whole, as a robot program hands it over: `doors[v][i]` is
+    /// where door i of vertex v leads (`None`: in U). The caller has checked
+    /// that every explored door leads to an existing door that leads back
+    /// (`crate::exchange::Exchange::validate`); vertex 0 is the start.
+    pub fn from_doors(doors: &[Vec<Option<Half>>]) -> Map {
+        let mut map = Map {
+            doors: Vec::new(),
+            first: vec![0],
+            open: 0,
+            edges: 0,
+        };
+        for vertex in doors {
+            for d in vertex {
+                map.doors.push(match d {
+                    Some(h) => Door::To(*h),
+                    None => {
+                        map.open += 1;
+                        Door::Open
+                    }
+                });
+            }
+            map.first.push(map.doors.len() as u32);
+        }
+        let ends = map.doors.iter().filter(|d| matches!(d, Door::To(_))).count();
+        map.edges = ends / 2;
+        map
+    }
+
     /// The doors of map vertex `v`, in increasing order.
     pub fn doors_of(&self, v: usize) -> &[Door] {
         &self.doors[self.first[v] as usize..self.first[v + 1] as usize]

@@ -226,22 +226,104 @@ pub const ALGORITHMS: &[Algorithm] = &[
     },
 ];
 
-/// An algorithm with its parameters checked.
-#[derive(Clone, Copy)]
+/// The oracle `--oracle none` gives a robot program: no string, no marker.
+/// Not in [`ALGORITHMS`]: no built-in algorithm runs without an oracle.
+pub static NO_ORACLE: Algorithm = Algorithm {
+    name: "none",
+    oracle: "no oracle: doors and degrees only",
+    section: "robot program",
+    bound: "none (Section III: some worlds cannot be mapped)",
+    bound_value: |_, _| 0,
+    takes_length: false,
+    pebble: false,
+    string: |_| StringLength::Epsilon,
+    run: |_, _| Err(Halt::Cannot("no algorithm runs without an oracle".into())),
+};
+
+/// An algorithm not compiled into clew: a robot program (`crate::remote`)
+/// driven through the same [`Robot`], so that runs, traces and the stepper
+/// treat it like the built-ins. A trait object, not a fn pointer, because it
+/// carries its command and timeouts.
+pub trait External: Send + Sync {
+    fn run(&self, robot: &mut Robot, params: Params) -> Result<Map, Halt>;
+}
+
+/// What makes a [`Choice`] a robot program rather than a built-in: its
+/// display name and, for a live run, the runner (`None` when replaying a
+/// recorded robot run, which needs no program).
+#[derive(Clone)]
+pub struct Program {
+    pub name: String,
+    pub runner: Option<std::sync::Arc<dyn External>>,
+}
+
+/// How a trace names a robot run: `robot/ORACLE` (with the oracle's length
+/// in the trace's `length`).
+pub const ROBOT_PREFIX: &str = "robot/";
+
+/// An algorithm with its parameters checked. For a robot program,
+/// `algorithm` is the algorithm whose oracle it carries (or [`NO_ORACLE`]).
+#[derive(Clone)]
 pub struct Choice {
     pub algorithm: &'static Algorithm,
     pub params: Params,
+    pub program: Option<Program>,
 }
 
 impl std::fmt::Debug for Choice {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if let Some(p) = &self.program {
+            write!(f, "robot `{}` ", p.name)?;
+        }
         write!(f, "{}{:?}", self.algorithm.name, self.params)
     }
 }
 
 impl Choice {
-    /// Looks the algorithm up and checks its length parameter.
+    /// A robot program carrying the oracle of algorithm `oracle` (or `none`),
+    /// its length checked as for that algorithm.
+    pub fn robot(oracle: &str, length: Option<u32>, program: Program) -> Result<Choice, String> {
+        let base = if oracle == NO_ORACLE.name {
+            if length.is_some() {
+                return Err("`--oracle none` takes no string length; drop --length".into());
+            }
+            Choice {
+                algorithm: &NO_ORACLE,
+                params: Params { length },
+                program: None,
+            }
+        } else {
+            Choice::new(oracle, length).map_err(|e| format!("--oracle: {e}, or `none`"))?
+        };
+        Ok(Choice {
+            program: Some(program),
+            ..base
+        })
+    }
+
+    /// Whether this is a robot program (live or replayed).
+    pub fn is_robot(&self) -> bool {
+        self.program.is_some()
+    }
+
+    /// The name a trace records: the algorithm's, or `robot/ORACLE`.
+    pub fn trace_name(&self) -> String {
+        match &self.program {
+            Some(_) => format!("{ROBOT_PREFIX}{}", self.algorithm.name),
+            None => self.algorithm.name.to_string(),
+        }
+    }
+
+    /// Looks the algorithm up and checks its length parameter. `robot/ORACLE`
+    /// (a recorded robot run) gives a robot choice with no runner.
     pub fn new(name: &str, length: Option<u32>) -> Result<Choice, String> {
+        if let Some(oracle) = name.strip_prefix(ROBOT_PREFIX) {
+            let program = Program {
+                name: "robot".into(),
+                runner: None,
+            };
+            return Choice::robot(oracle, length, program);
+        }
         let algorithm = named(name).ok_or_else(|| {
             let names: Vec<_> = ALGORITHMS.iter().map(|a| a.name).collect();
             format!(
@@ -263,23 +345,34 @@ impl Choice {
             _ => Ok(Choice {
                 algorithm,
                 params: Params { length },
+                program: None,
             }),
         }
     }
 
+    /// The algorithm's name; `robot` for every robot program, so that views
+    /// keyed by name (pseudocode, narration) never show a built-in's lines.
     pub fn name(&self) -> &'static str {
-        self.algorithm.name
+        match self.program {
+            Some(_) => "robot",
+            None => self.algorithm.name,
+        }
     }
 
     pub fn string(&self) -> StringLength {
         (self.algorithm.string)(self.params)
     }
 
-    /// `name` or `name --length L`, as a user would type it.
+    /// `name` or `name --length L`, as a user would type it; a robot
+    /// program as `NAME --oracle O [--length L]`.
     pub fn label(&self) -> String {
-        match self.params.length {
-            Some(l) => format!("{} --length {l}", self.name()),
+        let base = match &self.program {
+            Some(p) => format!("{} --oracle {}", p.name, self.algorithm.name),
             None => self.name().to_string(),
+        };
+        match self.params.length {
+            Some(l) => format!("{base} --length {l}"),
+            None => base,
         }
     }
 }

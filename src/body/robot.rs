@@ -17,6 +17,10 @@ pub enum Halt {
     /// The algorithm asked the world for something it does not allow: a bug.
     #[error("internal error: {0}")]
     Misuse(String),
+    /// A robot program (`crate::remote`) crashed, hung, broke the protocol
+    /// or a rule of the world: its fault, not clew's (exit 3).
+    #[error("robot fault: {0}")]
+    Fault(String),
 }
 
 impl From<Misuse> for Halt {
@@ -210,6 +214,11 @@ impl<'s> Robot<'s> {
 
     pub fn holding(&self) -> bool {
         self.body.holding()
+    }
+
+    /// Whether the robot carries the marker (it knows what it did).
+    pub fn carries_marker(&self) -> bool {
+        self.body.carries_marker()
     }
 
     /// The robot's own count of its crossings.

@@ -18,7 +18,7 @@ pub struct CompareArgs {
     pub scenario: PathBuf,
     /// The two algorithms: --algo A --algo B (the same one twice is allowed,
     /// e.g. bounded with two lengths).
-    #[arg(long, required = true, num_args = 1)]
+    #[arg(long, num_args = 1)]
     pub algo: Vec<String>,
     /// String lengths for the algorithms that take one (`bounded`), in the
     /// order of those algorithms; a single --length serves both.
@@ -29,6 +29,9 @@ pub struct CompareArgs {
     pub max_crossings: Option<u64>,
     #[command(flatten)]
     pub save: super::step::SaveArgs,
+    /// With --robot CMD, one --algo runs beside the robot.
+    #[command(flatten)]
+    pub robot: super::robot::RobotArgs,
 }
 
 /// The two choices, lengths handed out to the algorithms that take one.
@@ -65,13 +68,51 @@ pub fn choices(algos: &[String], lengths: &[u32]) -> Result<[Choice; 2], String>
 }
 
 pub fn run(args: CompareArgs) -> CliResult {
-    let [ca, cb] = choices(&args.algo, &args.length).map_err(Failure::input)?;
+    let robot = if args.robot.robot.is_some() {
+        let [algo] = args.algo.as_slice() else {
+            return Err(Failure::input(format!(
+                "clew compare with --robot needs exactly one --algo to run beside it, got {}",
+                args.algo.len()
+            )));
+        };
+        // --length goes to the robot's oracle if it takes one, else to the algorithm.
+        let takes = |name: &str| ALGORITHMS.iter().any(|x| x.name == name && x.takes_length);
+        let oracle = args.robot.oracle.as_deref().unwrap_or("none");
+        let (lr, la) = match args.length.as_slice() {
+            [] => (None, None),
+            [l] if takes(oracle) && takes(algo) => (Some(*l), Some(*l)),
+            [l] if takes(oracle) => (Some(*l), None),
+            [l] => (None, Some(*l)),
+            [a, b] => (Some(*b), Some(*a)),
+            more => {
+                return Err(Failure::input(format!(
+                    "{} --length values for one algorithm and one robot; give at most two",
+                    more.len()
+                )));
+            }
+        };
+        let (cr, remote) = args
+            .robot
+            .choice(lr, clew::remote::Stderr::Null, false)?
+            .expect("--robot given");
+        let ca = Choice::new(algo, la).map_err(Failure::input)?;
+        Some((ca, cr, remote))
+    } else {
+        None
+    };
+    let (ca, cb, remote) = match robot {
+        Some((ca, cr, remote)) => (ca, cr, Some(remote)),
+        None => {
+            let [ca, cb] = choices(&args.algo, &args.length).map_err(Failure::input)?;
+            (ca, cb, None)
+        }
+    };
     need_terminal("clew compare")?;
     let scenario = clew::scenario::load(&args.scenario).map_err(Failure::input)?;
     let side = |choice: Choice| {
         let live = clew::run::spawn(
             std::sync::Arc::clone(&scenario.world),
-            choice,
+            choice.clone(),
             args.max_crossings,
             BUFFER,
         );
@@ -87,6 +128,10 @@ pub fn run(args: CompareArgs) -> CliResult {
         app
     };
     let mut compare = Compare::new(side(ca), side(cb));
-    clew::tui::run_in_terminal(&mut compare)
-        .map_err(|e| super::step::stepper_failed("clew compare", &e))
+    let result = clew::tui::run_in_terminal(&mut compare)
+        .map_err(|e| super::step::stepper_failed("clew compare", &e));
+    if let Some(remote) = remote {
+        args.robot.write_log(&remote, false)?;
+    }
+    result
 }

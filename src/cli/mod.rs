@@ -6,6 +6,7 @@ mod distinguish;
 mod experiment;
 mod export;
 pub mod out;
+mod robot;
 mod run;
 mod scenario;
 mod step;
@@ -26,6 +27,14 @@ impl Failure {
     pub fn input(message: impl std::fmt::Display) -> Failure {
         Failure {
             code: 2,
+            message: message.to_string(),
+        }
+    }
+
+    /// A robot program's fault (crash, hang, protocol or rule broken): exit 3.
+    pub fn fault(message: impl std::fmt::Display) -> Failure {
+        Failure {
+            code: robot::FAULT,
             message: message.to_string(),
         }
     }

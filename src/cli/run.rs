@@ -19,9 +19,9 @@ use std::path::{Path, PathBuf};
 pub struct RunArgs {
     /// The scenario file (RON).
     pub scenario: PathBuf,
-    /// The algorithm (see `clew algos`).
-    #[arg(long)]
-    pub algo: String,
+    /// The algorithm (see `clew algos`); or give --robot CMD.
+    #[arg(long, required_unless_present = "robot", conflicts_with = "robot")]
+    pub algo: Option<String>,
     /// The string length in edges, for `bounded`.
     #[arg(long)]
     pub length: Option<u32>,
@@ -40,6 +40,8 @@ pub struct RunArgs {
     /// Stop the run after this many crossings.
     #[arg(long, value_name = "N")]
     pub max_crossings: Option<u64>,
+    #[command(flatten)]
+    pub robot: super::robot::RobotArgs,
 }
 
 /// Above this many crossings by the bound's expression, a run without
@@ -47,7 +49,16 @@ pub struct RunArgs {
 const LONG_RUN: u64 = 2_000_000_000;
 
 pub fn run(args: RunArgs) -> CliResult {
-    let choice = Choice::new(&args.algo, args.length).map_err(Failure::input)?;
+    let (choice, remote) = match args
+        .robot
+        .choice(args.length, clew::remote::Stderr::Inherit, args.force)?
+    {
+        Some((choice, remote)) => (choice, Some(remote)),
+        None => {
+            let name = args.algo.as_deref().unwrap_or_default();
+            (Choice::new(name, args.length).map_err(Failure::input)?, None)
+        }
+    };
     let scenario = clew::scenario::load(&args.scenario).map_err(Failure::input)?;
     // Before the run, so that an unusable path fails at once, not after it.
     for out in args.map_out.iter().chain(&args.trace_out) {
@@ -55,7 +66,7 @@ pub fn run(args: RunArgs) -> CliResult {
     }
     let (n, m) = (scenario.world.n() as u64, scenario.world.m() as u64);
     let scale = (choice.algorithm.bound_value)(n, m);
-    if args.max_crossings.is_none() && scale > LONG_RUN {
+    if args.max_crossings.is_none() && scale > LONG_RUN && !choice.is_robot() {
         eprintln!(
             "clew: note: {} is {} and n = {n}, m = {m} (about {scale:.1e} crossings): this may take long; --max-crossings N bounds it",
             choice.name(),
@@ -70,6 +81,9 @@ pub fn run(args: RunArgs) -> CliResult {
         None => &mut NullSink,
     };
     let outcome = clew::run::run(&scenario.world, &choice, args.max_crossings, sink);
+    if let Some(remote) = &remote {
+        args.robot.write_log(remote, args.force)?;
+    }
     if let Some(out) = &args.trace_out {
         let trace = Trace::from_run(
             &scenario.spec,
@@ -120,6 +134,9 @@ fn why_not(choice: &Choice, world: &clew::world::World, outcome: &Outcome) -> St
 /// correct map.
 fn verdict(outcome: &Outcome, why: &str) -> CliResult {
     match (&outcome.halt, &outcome.check) {
+        (Some(Halt::Fault(why)), _) => Err(Failure::fault(format!(
+            "robot fault: {why}; no map"
+        ))),
         (Some(Halt::MaxCrossings(max)), _) => Err(Failure::failed(format!(
             "the run passed --max-crossings {max} and was stopped; the map is incomplete (raise the limit)"
         ))),
@@ -182,7 +199,7 @@ struct Report<'a> {
 
 fn json(scenario: &str, choice: &Choice, outcome: &Outcome) -> String {
     let report = Report {
-        algorithm: choice.name(),
+        algorithm: &choice.trace_name(),
         length: choice.params.length,
         scenario,
         n: outcome.n,

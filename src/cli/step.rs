@@ -20,7 +20,7 @@ pub struct StepArgs {
     /// The scenario file (RON), e.g. scenarios/lattice-4x4.ron.
     pub scenario: PathBuf,
     /// The algorithm (default: movable-epsilon where available).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "robot")]
     pub algo: Option<String>,
     /// The string length l in edges, for `bounded`.
     #[arg(long)]
@@ -30,6 +30,8 @@ pub struct StepArgs {
     pub max_crossings: Option<u64>,
     #[command(flatten)]
     pub save: SaveArgs,
+    #[command(flatten)]
+    pub robot: super::robot::RobotArgs,
 }
 
 #[derive(Args, Debug)]
@@ -100,6 +102,16 @@ pub(super) fn stepper_failed(what: &str, e: &clew::tui::term::LoopError) -> Fail
 pub fn step(args: StepArgs) -> CliResult {
     need_terminal("clew step")?;
     let scenario = clew::scenario::load(&args.scenario).map_err(Failure::input)?;
+    // The stepper owns the terminal: a robot's stderr goes to --robot-log
+    // or nowhere.
+    if let Some((choice, remote)) =
+        args.robot
+            .choice(args.length, clew::remote::Stderr::Null, false)?
+    {
+        let result = live(scenario, choice, args.max_crossings, &args.save);
+        args.robot.write_log(&remote, false)?;
+        return result;
+    }
     let name = args.algo.unwrap_or_else(|| default_algorithm().to_string());
     let choice = Choice::new(&name, args.length).map_err(Failure::input)?;
     live(scenario, choice, args.max_crossings, &args.save)
@@ -142,7 +154,7 @@ fn live(
 ) -> CliResult {
     let handle = clew::run::spawn(
         std::sync::Arc::clone(&scenario.world),
-        choice,
+        choice.clone(),
         max_crossings,
         BUFFER,
     );

@@ -42,6 +42,9 @@ pub struct Activity {
     pub hypotheses_tested: u64,
     pub augmentations: u64,
     pub done: bool,
+    /// Narration set aside because it did not fit the map or the world (a
+    /// robot program's, whose narration is advisory).
+    pub ignored: u64,
 }
 
 /// A trace event the world or the robot's own map does not allow.
@@ -66,9 +69,21 @@ pub struct Observer {
     /// Events applied so far.
     applied: u64,
     last: Option<Event>,
+    /// Narration that does not fit is set aside rather than refused: a robot
+    /// program's narration is advisory (docs/robots.md); only its physical
+    /// events and its final map are checked.
+    advisory: bool,
 }
 
 impl Observer {
+    /// This observer, with narration advisory: a narration event that the
+    /// map or the world contradicts is counted in `Activity::ignored` and
+    /// changes nothing; a physical event is checked as ever.
+    pub fn advisory(mut self) -> Observer {
+        self.advisory = true;
+        self
+    }
+
     pub fn new(world: Arc<World>, length: StringLength) -> Observer {
         let start = (world.start(), world.start_port());
         let map = Map::new(world.degree(world.start()));
@@ -79,6 +94,7 @@ impl Observer {
             activity: Activity::default(),
             applied: 0,
             last: None,
+            advisory: false,
         }
     }
 
@@ -149,12 +165,26 @@ impl Observer {
     pub fn apply(&mut self, event: &Event) -> Result<(), Contradiction> {
         let index = self.applied;
         let crossings = self.body.costs().total();
-        self.step(event).map_err(|message| Contradiction {
-            index,
-            crossings,
-            event: event.clone(),
-            message,
-        })?;
+        // Every check in `step` comes before its change, so a refused
+        // narration leaves the state as it was.
+        match self.step(event) {
+            Ok(()) => {}
+            Err(_) if self.advisory && !event.is_physical() => {
+                self.activity.ignored += 1;
+                if matches!(event, Event::Test { .. }) {
+                    // Counted as tested all the same: the summary counts Tests.
+                    self.activity.hypotheses_tested += 1;
+                }
+            }
+            Err(message) => {
+                return Err(Contradiction {
+                    index,
+                    crossings,
+                    event: event.clone(),
+                    message,
+                });
+            }
+        }
         self.applied += 1;
         self.last = Some(event.clone());
         Ok(())

@@ -38,6 +38,31 @@ impl Timeline {
         }
     }
 
+    /// The timeline of a run of `choice`: a robot program's narration is
+    /// advisory ([`Observer::advisory`]), a built-in's is checked.
+    pub fn for_choice(world: Arc<World>, choice: &crate::algo::Choice) -> Timeline {
+        let mut t = Timeline::new(world, choice.string());
+        if choice.is_robot() {
+            t.head = t.head.advisory();
+            t.checkpoints = vec![(0, t.head.clone())];
+        }
+        t
+    }
+
+    /// [`Timeline::from_events`] for a run of `choice`.
+    pub fn from_events_of(
+        world: Arc<World>,
+        choice: &crate::algo::Choice,
+        events: Vec<Event>,
+    ) -> Result<Timeline, Contradiction> {
+        let mut t = Timeline::for_choice(world, choice);
+        t.events.reserve(events.len());
+        for e in events {
+            t.push(e)?;
+        }
+        Ok(t)
+    }
+
     /// A timeline of recorded events, each checked against the world.
     pub fn from_events(
         world: Arc<World>,

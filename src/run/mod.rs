@@ -64,7 +64,13 @@ pub fn run(
     };
     let body = Body::new(Arc::clone(world), choice.string());
     let mut robot = Robot::new(body, &mut counting, max_crossings);
-    let result = (choice.algorithm.run)(&mut robot, choice.params);
+    let result = match choice.program.as_ref().map(|p| &p.runner) {
+        None => (choice.algorithm.run)(&mut robot, choice.params),
+        Some(Some(runner)) => runner.run(&mut robot, choice.params),
+        Some(None) => Err(Halt::Misuse(
+            "a recorded robot run has no program to run: give --robot CMD".into(),
+        )),
+    };
     let costs = robot.into_body().costs();
     let wall = started.elapsed();
     let (map, halt) = match result {

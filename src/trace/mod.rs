@@ -182,7 +182,7 @@ impl Trace {
             format: FORMAT,
             clew: env!("CARGO_PKG_VERSION").to_string(),
             scenario: spec.clone(),
-            algorithm: choice.name().to_string(),
+            algorithm: choice.trace_name(),
             length: choice.params.length,
             seed: None,
             max_crossings,
@@ -250,7 +250,7 @@ impl Trace {
     fn build_timeline(&self, events: Vec<Event>) -> Result<Timeline, TraceError> {
         let choice = self.choice()?;
         let scenario = self.scenario()?;
-        let timeline = Timeline::from_events(scenario.world, choice.string(), events)
+        let timeline = Timeline::from_events_of(scenario.world, &choice, events)
             .map_err(|c| TraceError {
                     event: Some(c.index),
                     ..TraceError::memory(format!(

@@ -128,7 +128,8 @@ impl App {
         let unit = layout::typical_edge(&world, &positions);
         let ends: Vec<(usize, usize)> = world.edges().map(|(v, _, e)| (v, e.vertex)).collect();
         let bent = super::widgets::world::scene::through_vertex(&positions, &ends, unit);
-        let timeline = Timeline::new(std::sync::Arc::clone(&world), length);
+        let _ = length;
+        let timeline = Timeline::for_choice(std::sync::Arc::clone(&world), &run.choice);
         let obs = timeline.at(0);
         App {
             run,

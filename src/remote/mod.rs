@@ -1,0 +1,125 @@
+//! Robot programs: any program that speaks the JSON-lines protocol of
+//! docs/robots.md on its stdin and stdout is run as an algorithm.
+//!
+//! From clew's side a robot program is one more [`External`] algorithm: its
+//! session receives the same `&mut Robot` as the built-ins, performs the
+//! program's actions on it and returns the program's map, so runs, the map
+//! check, traces, replay, the stepper and compare work unchanged. The
+//! protocol carries only what MODEL.md §2 lets a robot sense.
+//!
+//! - [`oracle`]: which oracle `--oracle NAME` gives, and its rules.
+//! - [`message`]: the protocol's messages.
+//! - [`process`]: the child process, its pipes, timeouts and kill.
+//! - [`session`]: the exchange, action by action.
+
+pub mod message;
+pub mod oracle;
+pub mod process;
+mod session;
+
+pub use message::VERSION;
+pub use oracle::Oracle;
+pub use process::Stderr;
+
+use crate::algo::{Choice, External, Map, Params, Program};
+use crate::body::{Halt, Robot};
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+/// How long clew waits for each answer unless told (`--robot-timeout`).
+pub const DEFAULT_ANSWER_TIMEOUT: Duration = Duration::from_secs(10);
+
+/// How a robot program is started and bounded.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// Bounds each answer.
+    pub answer_timeout: Duration,
+    /// Bounds the whole run, if set.
+    pub total_timeout: Option<Duration>,
+    pub stderr: Stderr,
+    /// The longest line the robot may send (a map is one line).
+    pub max_line: usize,
+}
+
+impl Default for Options {
+    fn default() -> Options {
+        Options {
+            answer_timeout: DEFAULT_ANSWER_TIMEOUT,
+            total_timeout: None,
+            stderr: Stderr::Inherit,
+            max_line: 64 << 20,
+        }
+    }
+}
+
+/// A robot program: the command and the oracle it carries.
+pub struct Remote {
+    command: String,
+    oracle: Oracle,
+    options: Options,
+    /// The robot's stderr from the last run, when collected.
+    log: Mutex<Option<Vec<u8>>>,
+}
+
+impl Remote {
+    pub fn oracle(&self) -> &Oracle {
+        &self.oracle
+    }
+
+    pub fn command(&self) -> &str {
+        &self.command
+    }
+
+    /// The stderr the last run collected (`Stderr::Collect`), taken.
+    pub fn take_log(&self) -> Option<Vec<u8>> {
+        self.log.lock().ok()?.take()
+    }
+}
+
+impl External for Remote {
+    fn run(&self, robot: &mut Robot, _: Params) -> Result<Map, Halt> {
+        let (result, log) = session::run(self, robot);
+        if let Ok(mut slot) = self.log.lock() {
+            *slot = log;
+        }
+        result
+    }
+}
+
+/// The choice that runs `command` as a robot carrying the oracle of the
+/// algorithm `oracle` (or `none`), with its `length` checked as for that
+/// algorithm. `name` is how views and tables call it. Returns the remote
+/// too, for its log.
+pub fn choice(
+    command: &str,
+    oracle: &str,
+    length: Option<u32>,
+    name: Option<&str>,
+    options: Options,
+) -> Result<(Choice, Arc<Remote>), String> {
+    if command.trim().is_empty() {
+        return Err("--robot: the command is empty; give the robot program to run".into());
+    }
+    let probe = Program {
+        name: String::new(),
+        runner: None,
+    };
+    let base = Choice::robot(oracle, length, probe)?;
+    let remote = Arc::new(Remote {
+        command: command.to_string(),
+        oracle: Oracle::of(&base),
+        options,
+        log: Mutex::new(None),
+    });
+    let program = Program {
+        name: name.unwrap_or("robot").to_string(),
+        runner: Some(remote.clone() as Arc<dyn External>),
+    };
+    Ok((
+        Choice {
+            program: Some(program),
+            ..base
+        },
+        remote,
+    ))
+}
