@@ -95,7 +95,17 @@ pub enum Command {
     #[command(subcommand)]
     Trace(trace::TraceCmd),
     /// Rerun a trace and say whether it is identical; exit 1 if not, 2 for a bad file.
-    Verify { file: std::path::PathBuf },
+    /// A robot program's trace is checked against its scenario, and rerun with --robot CMD.
+    Verify {
+        file: std::path::PathBuf,
+        /// Rerun a robot program's trace with this program (its oracle and
+        /// length are the trace's).
+        #[arg(long, value_name = "CMD")]
+        robot: Option<String>,
+        /// Seconds to wait for each of the robot's answers (default 10).
+        #[arg(long, value_name = "SECS", requires = "robot")]
+        robot_timeout: Option<String>,
+    },
     /// Step through a live run in the terminal stepper.
     Step(step::StepArgs),
     /// Step through a saved trace in the terminal stepper (no rerun).
@@ -114,7 +124,11 @@ pub fn main(cli: Cli) -> CliResult {
         Some(Command::Experiment(args)) => experiment::run(args),
         Some(Command::Distinguish(args)) => distinguish::run(args),
         Some(Command::Trace(cmd)) => trace::run(cmd),
-        Some(Command::Verify { file }) => trace::verify(&file),
+        Some(Command::Verify {
+            file,
+            robot,
+            robot_timeout,
+        }) => trace::verify(&file, robot.as_deref(), robot_timeout),
         Some(Command::Step(args)) => step::step(args),
         Some(Command::Replay(args)) => step::replay(args),
         Some(Command::Export(args)) => export::run(args),

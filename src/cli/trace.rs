@@ -97,10 +97,42 @@ fn at(file: &Path, step: usize, event: bool) -> CliResult {
 }
 
 /// Reruns a trace: exit 0 when identical, 1 when not, 2 for a bad file.
-pub fn verify(file: &Path) -> CliResult {
+pub fn verify(file: &Path, robot: Option<&str>, robot_timeout: Option<String>) -> CliResult {
     let f = trace::read(file).map_err(Failure::input)?;
-    let mut report = trace::check(&f.trace).map_err(|e| Failure::input(f.locate(e)))?;
+    let mut choice = f
+        .trace
+        .choice()
+        .map_err(|e| Failure::input(f.locate(e)))?;
+    if let Some(command) = robot {
+        if !choice.is_robot() {
+            return Err(Failure::input(format!(
+                "{}: --robot: this trace is of the built-in `{}`, not of a robot program; drop --robot",
+                file.display(),
+                choice.name()
+            )));
+        }
+        let args = super::robot::RobotArgs {
+            robot: Some(command.to_string()),
+            oracle: Some(choice.algorithm.name.to_string()),
+            robot_timeout,
+            robot_log: None,
+        };
+        let (c, _) = args
+            .choice(choice.params.length, clew::remote::Stderr::Inherit, false)?
+            .expect("--robot given");
+        choice = c;
+    }
+    let mut report = trace::check_as(&f.trace, &choice).map_err(|e| Failure::input(f.locate(e)))?;
     report.contradiction = report.contradiction.map(|c| f.locate(c));
+    if report.consistent() {
+        println!(
+            "{}: consistent with its scenario ({}, {}); a robot program's trace, not rerun: give --robot CMD to rerun it",
+            file.display(),
+            count(f.trace.events.len() as u64, "event", "events"),
+            count(f.trace.summary.total, "crossing", "crossings")
+        );
+        return Ok(());
+    }
     if report.identical() {
         println!(
             "{}: identical ({}, {})",
@@ -113,7 +145,7 @@ pub fn verify(file: &Path) -> CliResult {
     let at = match &report.verdict {
         trace::Verdict::Diverged { step, .. } => trace::locate_event(&f.text, *step),
         trace::Verdict::SummaryDiffers { .. } => trace::locate_field(&f.text, "summary"),
-        trace::Verdict::Identical => None,
+        trace::Verdict::Identical | trace::Verdict::NotRerun => None,
     };
     let mut message = match at {
         Some((l, c)) => format!("{}:{l}:{c}: {report}", file.display()),

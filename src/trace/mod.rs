@@ -15,7 +15,7 @@ mod verify;
 pub use info::Info;
 pub use io::{File, MAX_TEXT, from_str, load, read, save, save_checked, to_string, write_atomic};
 pub use locate::{field as locate_field, locate_event};
-pub use verify::{Report, Verdict, check, verify};
+pub use verify::{Report, Verdict, check, check_as, verify, verify_as};
 
 use crate::algo::Choice;
 use crate::event::{Costs, Event};

@@ -20,6 +20,9 @@ pub enum Verdict {
     },
     /// The same events, but the recorded summary is not what the run ends with.
     SummaryDiffers { recorded: Summary, fresh: Summary },
+    /// A robot program's trace, with no program to rerun: only checked
+    /// against its scenario (the [`Report`]'s contradiction says if not).
+    NotRerun,
 }
 
 /// Compares the rerun's events with the recorded ones as they come, and stops
@@ -49,9 +52,19 @@ impl Sink for Compare<'_> {
     }
 }
 
-/// Reruns the trace and compares.
+/// Reruns the trace and compares. A robot program's trace is not rerun
+/// ([`Verdict::NotRerun`]); [`verify_as`] reruns it with its program.
 pub fn verify(trace: &Trace) -> Result<Verdict, TraceError> {
     let choice = trace.choice()?;
+    verify_as(trace, &choice)
+}
+
+/// Reruns the trace with `choice` (the recorded one, or a robot program
+/// carrying the recorded oracle) and compares.
+pub fn verify_as(trace: &Trace, choice: &crate::algo::Choice) -> Result<Verdict, TraceError> {
+    if choice.program.as_ref().is_some_and(|p| p.runner.is_none()) {
+        return Ok(Verdict::NotRerun);
+    }
     let scenario = trace.scenario()?;
     let mut compare = Compare {
         recorded: &trace.events,
@@ -59,7 +72,7 @@ pub fn verify(trace: &Trace) -> Result<Verdict, TraceError> {
         next: 0,
         diverged: None,
     };
-    let outcome = run(&scenario.world, &choice, trace.max_crossings, &mut compare);
+    let outcome = run(&scenario.world, choice, trace.max_crossings, &mut compare);
     let step = compare.next;
     if compare.diverged.is_some() || step < trace.events.len() {
         return Ok(Verdict::Diverged {
@@ -94,11 +107,22 @@ impl Report {
     pub fn identical(&self) -> bool {
         self.verdict == Verdict::Identical && self.contradiction.is_none()
     }
+
+    /// Not rerun, but every event agrees with the scenario.
+    pub fn consistent(&self) -> bool {
+        self.verdict == Verdict::NotRerun && self.contradiction.is_none()
+    }
 }
 
 /// [`verify`], plus the replay engine's check of every recorded event.
 pub fn check(trace: &Trace) -> Result<Report, TraceError> {
-    let verdict = verify(trace)?;
+    let choice = trace.choice()?;
+    check_as(trace, &choice)
+}
+
+/// [`verify_as`], plus the replay engine's check of every recorded event.
+pub fn check_as(trace: &Trace, choice: &crate::algo::Choice) -> Result<Report, TraceError> {
+    let verdict = verify_as(trace, choice)?;
     let crossings_before = match &verdict {
         Verdict::Diverged { step, .. } => Some(trace.crossings_before(*step as usize)),
         _ => None,
@@ -133,6 +157,10 @@ impl std::fmt::Display for Report {
             Verdict::SummaryDiffers { recorded, fresh } => write!(
                 f,
                 "the events are identical but the summary differs: recorded {recorded}; the rerun gives {fresh}"
+            )?,
+            Verdict::NotRerun => write!(
+                f,
+                "a robot program's trace, not rerun (give --robot CMD to rerun it)"
             )?,
         }
         if let Some(c) = &self.contradiction {
