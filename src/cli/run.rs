@@ -134,9 +134,7 @@ fn why_not(choice: &Choice, world: &clew::world::World, outcome: &Outcome) -> St
 /// correct map.
 fn verdict(outcome: &Outcome, why: &str) -> CliResult {
     match (&outcome.halt, &outcome.check) {
-        (Some(Halt::Fault(why)), _) => Err(Failure::fault(format!(
-            "robot fault: {why}; no map"
-        ))),
+        (Some(Halt::Fault(why)), _) => Err(Failure::fault(format!("robot fault: {why}"))),
         (Some(Halt::MaxCrossings(max)), _) => Err(Failure::failed(format!(
             "the run passed --max-crossings {max} and was stopped; the map is incomplete (raise the limit)"
         ))),

@@ -71,12 +71,13 @@ impl Session<'_> {
     }
 
     fn pipe_fault(&mut self, f: PipeFault, waiting: &str) -> Halt {
+        let writing = waiting.starts_with("while clew was writing");
         let o = &self.remote.options;
         Halt::Fault(match f {
             PipeFault::Closed => {
                 let status = self.child.finish(GRACE);
                 format!(
-                    "the robot ended ({}) {waiting}; see its stderr",
+                    "the robot ended ({}) {waiting} (its stderr may say why)",
                     status_text(status)
                 )
             }
@@ -84,6 +85,10 @@ impl Session<'_> {
                 Some(t) if Instant::now() >= t => format!(
                     "the robot's run took longer than the whole-run limit of {} (--robot-timeout), {waiting}",
                     secs(o.total_timeout.unwrap_or_default())
+                ),
+                _ if writing => format!(
+                    "the robot did not read its input for {} (--robot-timeout), {waiting}",
+                    secs(o.answer_timeout)
                 ),
                 _ => format!(
                     "the robot did not answer within {} (--robot-timeout), {waiting}",
@@ -105,7 +110,7 @@ impl Session<'_> {
         let out = std::mem::take(&mut self.out);
         let sent = self.child.send(&out, deadline);
         self.out = out;
-        sent.map_err(|f| self.pipe_fault(f, "while clew was writing to it (does it read its input?)"))
+        sent.map_err(|f| self.pipe_fault(f, "while clew was writing to it"))
     }
 
     /// Sends, ignoring failure: for the last word to a failing robot.
@@ -137,7 +142,7 @@ impl Session<'_> {
             let waiting = if self.line == 0 {
                 "before its first message".to_string()
             } else {
-                format!("after line {} and before `done`", self.line)
+                format!("after line {}, before `done`", self.line)
             };
             let action = match self.child.recv(deadline) {
                 Ok(bytes) => match serde_json::from_slice::<Action>(bytes) {

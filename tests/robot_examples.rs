@@ -1,0 +1,111 @@
+//! The example robot programs against the built-in algorithms: the Python
+//! depth-first search with knots makes exactly `knots-door`'s events on every
+//! shipped scenario, and a robot's trace replays and verifies.
+
+use clew::algo::Choice;
+use clew::event::Event;
+use clew::remote::Options;
+use clew::run::run;
+use std::path::Path;
+use std::process::Command;
+
+const DFS: &str = "python3 clients/python/examples/dfs_knots.py";
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn scenarios() -> Vec<std::path::PathBuf> {
+    let mut v: Vec<_> = std::fs::read_dir(root().join("scenarios"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "ron"))
+        .collect();
+    v.sort();
+    assert!(v.len() >= 10, "the shipped scenarios are there");
+    v
+}
+
+fn robot(command: &str, oracle: &str, length: Option<u32>) -> Choice {
+    let command = format!("cd {} && {command}", root().display());
+    clew::remote::choice(&command, oracle, length, None, Options::default())
+        .unwrap()
+        .0
+}
+
+#[test]
+fn the_python_dfs_robot_makes_knots_doors_events_on_every_shipped_scenario() {
+    let dfs = robot(DFS, "knots-door", None);
+    let builtin = Choice::new("knots-door", None).unwrap();
+    for path in scenarios() {
+        let s = clew::scenario::load(&path).unwrap();
+        let mut mine: Vec<Event> = Vec::new();
+        let mut theirs: Vec<Event> = Vec::new();
+        let a = run(&s.world, &dfs, None, &mut mine);
+        let b = run(&s.world, &builtin, None, &mut theirs);
+        assert!(a.correct(), "{}: {:?} {:?}", path.display(), a.halt, a.check);
+        assert_eq!(a.costs, b.costs, "{}", path.display());
+        assert_eq!(mine, theirs, "{}: the event streams differ", path.display());
+    }
+}
+
+fn clew(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_clew"))
+        .current_dir(root())
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn run_json_of_the_robot_equals_the_builtins_but_for_its_name() {
+    for s in ["scenarios/office.ron", "scenarios/petersen.ron", "scenarios/parallel.ron"] {
+        let r = clew(&["run", s, "--robot", DFS, "--oracle", "knots-door", "--json"]);
+        let b = clew(&["run", s, "--algo", "knots-door", "--json"]);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        let r = String::from_utf8(r.stdout).unwrap();
+        let b = String::from_utf8(b.stdout).unwrap();
+        assert_eq!(r.replace("robot/knots-door", "knots-door"), b);
+    }
+}
+
+#[test]
+fn a_robot_trace_replays_verifies_and_reruns() {
+    let dir = tempfile::tempdir().unwrap();
+    let t = dir.path().join("t.ron");
+    let t = t.to_str().unwrap();
+    let out = clew(&[
+        "run", "scenarios/lattice-4x4.ron", "--robot", DFS, "--oracle", "knots-door",
+        "--trace-out", t,
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let file = clew::trace::load(Path::new(t)).unwrap();
+    assert_eq!(file.algorithm, "robot/knots-door");
+    let timeline = file.timeline().unwrap();
+    assert!(timeline.head().activity().done);
+    let v = clew(&["verify", t]);
+    assert!(v.status.success());
+    assert!(String::from_utf8_lossy(&v.stdout).contains("consistent with its scenario"));
+    let v = clew(&["verify", t, "--robot", DFS]);
+    assert!(v.status.success(), "{}", String::from_utf8_lossy(&v.stderr));
+    assert!(String::from_utf8_lossy(&v.stdout).contains("identical"));
+    // A different program diverges, and says where.
+    let other = "python3 tests/data/robots/fault.py wrong_map";
+    let v = clew(&["verify", t, "--robot", other]);
+    assert_eq!(v.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&v.stderr).contains("diverged at event"));
+}
+
+#[test]
+fn narration_is_advisory_a_robot_that_narrates_nonsense_still_replays() {
+    let dir = tempfile::tempdir().unwrap();
+    let t = dir.path().join("t.ron");
+    let t = t.to_str().unwrap();
+    let out = clew(&[
+        "run", "scenarios/cycle-4.ron", "--robot",
+        "python3 tests/data/robots/liar.py", "--oracle", "knots-door", "--trace-out", t,
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let timeline = clew::trace::load(Path::new(t)).unwrap().timeline().unwrap();
+    assert!(timeline.head().activity().ignored > 0);
+}
