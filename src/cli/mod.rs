@@ -112,6 +112,9 @@ pub enum Command {
     Replay(step::ReplayArgs),
     /// Two live runs on one world, side by side, stepped together.
     Compare(compare::CompareArgs),
+    /// Robot programs (docs/robots.md): `clew robot check CMD` is a conformance run.
+    #[command(subcommand)]
+    Robot(robot::RobotCmd),
     /// Write a trace as SVG frames and/or an asciicast recording, for teaching.
     Export(export::ExportArgs),
 }
@@ -133,6 +136,7 @@ pub fn main(cli: Cli) -> CliResult {
         Some(Command::Replay(args)) => step::replay(args),
         Some(Command::Export(args)) => export::run(args),
         Some(Command::Compare(args)) => compare::run(args),
+        Some(Command::Robot(cmd)) => robot::run(cmd),
         None => step::default(),
     }
 }

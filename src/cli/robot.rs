@@ -93,3 +93,203 @@ impl RobotArgs {
 fn write_log(path: &Path, log: &[u8], force: bool) -> Result<(), Failure> {
     clew::fsio::write_atomic(path, log, force).map_err(Failure::write)
 }
+
+/// `clew robot ...`.
+#[derive(clap::Subcommand, Debug)]
+pub enum RobotCmd {
+    /// A conformance run: the robot on every shipped scenario, generated
+    /// cycles, lattices with holes and multigraphs, and relabelled and rotated
+    /// twins; world by world, its verdict beside the built-in of its oracle.
+    /// Exit 0 only if every map is correct (see docs/robots.md).
+    Check(CheckArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct CheckArgs {
+    /// The robot program (a shell command).
+    pub command: String,
+    /// The oracle it carries (any algorithm's name, or `none`).
+    #[arg(long, value_name = "NAME", default_value = "none")]
+    pub oracle: String,
+    /// The string length, for the oracles that take one.
+    #[arg(long)]
+    pub length: Option<u32>,
+    /// Seconds for each answer, and with `,TOTAL` for each world's run.
+    #[arg(long, value_name = "SECS[,TOTAL]", default_value = "10,120")]
+    pub robot_timeout: String,
+    /// Where the shipped scenarios are (default: ./scenarios, skipped if absent).
+    #[arg(long, value_name = "DIR")]
+    pub scenarios: Option<PathBuf>,
+    /// Stop each run after this many crossings.
+    #[arg(long, value_name = "N", default_value_t = 10_000_000)]
+    pub max_crossings: u64,
+}
+
+pub fn run(cmd: RobotCmd) -> super::CliResult {
+    match cmd {
+        RobotCmd::Check(args) => check(args),
+    }
+}
+
+/// The worlds of a conformance run, by name.
+fn worlds(dir: Option<&Path>) -> Result<Vec<(String, clew::world::World)>, Failure> {
+    use clew::world::{self, World};
+    let mut out: Vec<(String, World)> = Vec::new();
+    let dir_given = dir.is_some();
+    let dir = dir.unwrap_or(Path::new("scenarios"));
+    match std::fs::read_dir(dir) {
+        Ok(entries) => {
+            let mut paths: Vec<PathBuf> = entries
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|x| x == "ron"))
+                .collect();
+            paths.sort();
+            for p in paths {
+                let s = clew::scenario::load(&p).map_err(Failure::input)?;
+                out.push((s.spec.name.clone(), (*s.world).clone()));
+            }
+        }
+        Err(e) if dir_given => {
+            return Err(Failure::input(format!(
+                "--scenarios {}: {e}; give the directory of the scenario files",
+                dir.display()
+            )));
+        }
+        Err(_) => {}
+    }
+    let built = |r: Result<World, world::BuildError>| r.map_err(|e| Failure::failed(e.to_string()));
+    for n in [3, 5, 8] {
+        out.push((format!("cycle {n}"), built(world::cycle(n))?));
+    }
+    for seed in [1, 2, 3] {
+        let holes = clew::scenario::Holes::draw(7, 7, 0.2, seed).map_err(|e| Failure::failed(e.to_string()))?;
+        out.push((
+            format!("7x7 lattice, 20% holes, seed {seed}"),
+            built(world::lattice(7, 7, holes.present()))?,
+        ));
+    }
+    // Multigraphs: parallel edges, self-loops, a bouquet.
+    out.push((
+        "two rooms, three parallel doors".into(),
+        built(world::from_rotation(2, &[(0, 1), (0, 1), (0, 1)], &[vec![0, 1, 2], vec![2, 1, 0]], 0, 0))?,
+    ));
+    out.push((
+        "a room with two self-loops and a tail".into(),
+        built(world::from_rotation(
+            2,
+            &[(0, 0), (0, 0), (0, 1)],
+            &[vec![0, 1, 0, 2, 1], vec![2]],
+            0,
+            0,
+        ))?,
+    ));
+    out.push((
+        "a triangle with a doubled side".into(),
+        built(world::from_rotation(
+            3,
+            &[(0, 1), (1, 2), (2, 0), (0, 1)],
+            &[vec![0, 3, 2], vec![1, 3, 0], vec![2, 1]],
+            0,
+            1,
+        ))?,
+    ));
+    // Twins (MODEL.md §5): the robot must not be able to tell them apart.
+    let originals: Vec<(String, World)> = out
+        .iter()
+        .filter(|(_, w)| w.n() >= 3 && w.n() <= 200)
+        .take(6)
+        .cloned()
+        .collect();
+    for (name, w) in originals {
+        let perm: Vec<usize> = (0..w.n()).rev().collect();
+        let mut twin = w.relabelled(&perm);
+        for v in 0..twin.n() {
+            twin = twin.rotated(v, v % 3 + 1);
+        }
+        out.push((format!("{name}, relabelled and rotated"), twin));
+    }
+    Ok(out)
+}
+
+fn check(args: CheckArgs) -> super::CliResult {
+    let robot = RobotArgs {
+        robot: Some(args.command.clone()),
+        oracle: Some(args.oracle.clone()),
+        robot_timeout: Some(args.robot_timeout.clone()),
+        robot_log: None,
+    };
+    let (choice, _) = robot
+        .choice(args.length, Stderr::Inherit, false)?
+        .expect("a command");
+    // The built-in whose oracle the robot carries, as the baseline.
+    let builtin = (choice.algorithm.name != clew::algo::NO_ORACLE.name)
+        .then(|| Choice::new(choice.algorithm.name, args.length).ok())
+        .flatten();
+    // Oracles with which every world can be mapped: a give-up is a failure.
+    let maps_all = !choice.algorithm.pebble && builtin.is_some();
+    let worlds = worlds(args.scenarios.as_deref())?;
+    let (mut good, mut bad) = (0, 0);
+    println!(
+        "robot check: `{}` with --oracle {}, {} worlds",
+        clew::text::echo(&args.command),
+        choice.algorithm.name,
+        worlds.len()
+    );
+    for (name, world) in &worlds {
+        let world = Arc::new(world.clone());
+        let out = clew::run::run(&world, &choice, Some(args.max_crossings), &mut clew::body::NullSink);
+        let base = builtin
+            .as_ref()
+            .map(|b| clew::run::run(&world, b, Some(args.max_crossings), &mut clew::body::NullSink));
+        let beside = match &base {
+            Some(b) if b.correct() => format!("; {} {}", b_name(&builtin), b.costs.total()),
+            Some(b) => format!(
+                "; {} cannot finish ({})",
+                b_name(&builtin),
+                b.halt.as_ref().map(|h| h.to_string()).unwrap_or_else(|| "wrong map".into())
+            ),
+            None => String::new(),
+        };
+        use clew::body::Halt;
+        let (ok, verdict) = match (&out.halt, &out.check) {
+            (None, Ok(())) => (true, format!("correct, {} crossings", out.costs.total())),
+            (None, Err(m)) => (false, format!("WRONG MAP: {m}")),
+            (Some(Halt::Cannot(why)), _) => {
+                // A give-up is fine where the built-in cannot finish either,
+                // or with no oracle at all (Section III), until `mappable`.
+                let excused = !maps_all
+                    && (builtin.is_none() || base.as_ref().is_some_and(|b| !b.correct()));
+                (excused, format!("{}: {why}", if excused { "gave up (accepted)" } else { "GAVE UP" }))
+            }
+            (Some(Halt::Fault(why)), _) if why.contains("--robot-timeout") => {
+                (false, format!("TIME-OUT: {why}"))
+            }
+            (Some(Halt::Fault(why)), _) => (false, format!("PROTOCOL OR RULE VIOLATION: {why}")),
+            (Some(h), _) => (false, format!("STOPPED: {h}")),
+        };
+        if ok {
+            good += 1;
+        } else {
+            bad += 1;
+        }
+        println!(
+            "{} {} (n={}, m={}): {verdict}{beside}",
+            if ok { "ok  " } else { "FAIL" },
+            clew::text::echo(name),
+            world.n(),
+            world.m()
+        );
+    }
+    println!("{good} passed, {bad} failed");
+    if bad > 0 {
+        return Err(Failure::failed(format!(
+            "robot check: {bad} of {} worlds failed",
+            worlds.len()
+        )));
+    }
+    Ok(())
+}
+
+fn b_name(b: &Option<Choice>) -> String {
+    b.as_ref().map(|c| c.label()).unwrap_or_default()
+}

@@ -205,6 +205,11 @@ impl Child {
                 self.start = 0;
             }
             let len = self.buf.len();
+            // Nothing pending: the answer is usually not there yet, so wait
+            // before reading rather than after a read that would block.
+            if len == 0 && !wait(&self.stdout, libc::POLLIN, deadline).map_err(PipeFault::Io)? {
+                return Err(PipeFault::Timeout);
+            }
             let room = (self.max_line + 1 - len).clamp(1, 1 << 16);
             self.buf.resize(len + room, 0);
             match self.stdout.read(&mut self.buf[len..]) {
