@@ -109,3 +109,77 @@ fn narration_is_advisory_a_robot_that_narrates_nonsense_still_replays() {
     let timeline = clew::trace::load(Path::new(t)).unwrap().timeline().unwrap();
     assert!(timeline.head().activity().ignored > 0);
 }
+
+#[test]
+fn the_tutorial_robot_is_in_the_docs_verbatim_and_costs_what_knots_door_costs() {
+    let code = std::fs::read_to_string(root().join("clients/python/examples/first_robot.py")).unwrap();
+    let doc = std::fs::read_to_string(root().join("docs/robots.md")).unwrap();
+    assert!(doc.contains(&format!("```python\n{code}```")), "docs/robots.md shows first_robot.py as it is");
+    let first = robot("python3 clients/python/examples/first_robot.py", "knots-door", None);
+    let builtin = Choice::new("knots-door", None).unwrap();
+    for path in scenarios() {
+        let s = clew::scenario::load(&path).unwrap();
+        let a = run(&s.world, &first, None, &mut clew::body::NullSink);
+        let b = run(&s.world, &builtin, None, &mut clew::body::NullSink);
+        assert!(a.correct(), "{}: {:?} {:?}", path.display(), a.halt, a.check);
+        assert_eq!(a.costs, b.costs, "{}", path.display());
+    }
+}
+
+#[test]
+fn the_marker_robot_maps_or_gives_up_and_is_never_wrong() {
+    let marker = robot("python3 clients/python/examples/marker.py", "marker", None);
+    for name in ["office", "petersen", "lattice-4x4", "tree", "self-loop", "cycle-6", "torus-4x4", "one-room"] {
+        let s = clew::scenario::load(&root().join(format!("scenarios/{name}.ron"))).unwrap();
+        let out = run(&s.world, &marker, None, &mut clew::body::NullSink);
+        assert!(out.correct(), "{name}: {:?} {:?}", out.halt, out.check);
+    }
+    // Two doors of one room to one neighbour: a marker cannot tell them apart.
+    let s = clew::scenario::load(&root().join("scenarios/parallel.ron")).unwrap();
+    let out = run(&s.world, &marker, None, &mut clew::body::NullSink);
+    assert!(
+        matches!(&out.halt, Some(clew::body::Halt::Cannot(why)) if why.contains("cannot tell them apart")),
+        "{:?}",
+        out.halt
+    );
+}
+
+#[test]
+fn robot_check_passes_the_dfs_robot_and_fails_a_wrong_one() {
+    let ok = clew(&["robot", "check", DFS, "--oracle", "knots-door"]);
+    let text = String::from_utf8_lossy(&ok.stdout);
+    assert!(ok.status.success(), "{text}");
+    assert!(text.contains("relabelled and rotated"));
+    assert!(text.contains("two rooms, three parallel doors"));
+    assert!(text.contains(" 0 failed"));
+    let bad = clew(&[
+        "robot", "check", "python3 tests/data/robots/fault.py wrong_map", "--oracle", "knots-door",
+    ]);
+    assert_eq!(bad.status.code(), Some(1));
+    let text = String::from_utf8_lossy(&bad.stdout);
+    assert!(text.contains("FAIL office (n=8, m=9): WRONG MAP"), "{text}");
+    let rule = clew(&[
+        "robot", "check", "python3 tests/data/robots/fault.py bad_door", "--oracle", "knots-door",
+    ]);
+    assert_eq!(rule.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&rule.stdout).contains("PROTOCOL OR RULE VIOLATION: line 1"));
+}
+
+#[test]
+fn the_rust_example_robot_equals_knots_door() {
+    let built = Command::new(env!("CARGO"))
+        .current_dir(root())
+        .args(["build", "--example", "rust_robot"])
+        .status()
+        .unwrap();
+    assert!(built.success());
+    let exe = root().join("target/debug/examples/rust_robot");
+    let exe = exe.to_str().unwrap();
+    for s in ["scenarios/office.ron", "scenarios/self-loop.ron", "scenarios/holes-10x10.ron"] {
+        let r = clew(&["run", s, "--robot", exe, "--oracle", "knots-door", "--json"]);
+        let b = clew(&["run", s, "--algo", "knots-door", "--json"]);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        let r = String::from_utf8(r.stdout).unwrap();
+        assert_eq!(r.replace("robot/knots-door", "knots-door"), String::from_utf8(b.stdout).unwrap());
+    }
+}

@@ -132,7 +132,11 @@ pub fn run(cmd: RobotCmd) -> super::CliResult {
 }
 
 /// The worlds of a conformance run, by name.
-fn worlds(dir: Option<&Path>) -> Result<Vec<(String, clew::world::World)>, Failure> {
+type Named = (String, clew::world::World);
+
+/// The worlds of a conformance run, and the twins, each with the index of
+/// the world it is a twin of.
+fn worlds(dir: Option<&Path>) -> Result<(Vec<Named>, Vec<(usize, Named)>), Failure> {
     use clew::world::{self, World};
     let mut out: Vec<(String, World)> = Vec::new();
     let dir_given = dir.is_some();
@@ -194,21 +198,22 @@ fn worlds(dir: Option<&Path>) -> Result<Vec<(String, clew::world::World)>, Failu
         ))?,
     ));
     // Twins (MODEL.md §5): the robot must not be able to tell them apart.
-    let originals: Vec<(String, World)> = out
+    let originals: Vec<(usize, String, World)> = out
         .iter()
-        .filter(|(_, w)| w.n() >= 3 && w.n() <= 200)
-        .take(6)
-        .cloned()
+        .enumerate()
+        .filter(|(_, (_, w))| w.n() >= 2 && w.n() <= 100)
+        .map(|(i, (name, w))| (i, name.clone(), w.clone()))
         .collect();
-    for (name, w) in originals {
+    let mut twins = Vec::new();
+    for (i, name, w) in originals {
         let perm: Vec<usize> = (0..w.n()).rev().collect();
         let mut twin = w.relabelled(&perm);
         for v in 0..twin.n() {
             twin = twin.rotated(v, v % 3 + 1);
         }
-        out.push((format!("{name}, relabelled and rotated"), twin));
+        twins.push((i, (format!("{name}, relabelled and rotated"), twin)));
     }
-    Ok(out)
+    Ok((out, twins))
 }
 
 fn check(args: CheckArgs) -> super::CliResult {
@@ -227,7 +232,14 @@ fn check(args: CheckArgs) -> super::CliResult {
         .flatten();
     // Oracles with which every world can be mapped: a give-up is a failure.
     let maps_all = !choice.algorithm.pebble && builtin.is_some();
-    let worlds = worlds(args.scenarios.as_deref())?;
+    let (mut worlds, twins) = worlds(args.scenarios.as_deref())?;
+    let originals = worlds.len();
+    let twin_of: Vec<Option<usize>> = (0..originals)
+        .map(|_| None)
+        .chain(twins.iter().map(|(i, _)| Some(*i)))
+        .collect();
+    worlds.extend(twins.into_iter().map(|(_, w)| w));
+    let mut crossings: Vec<Option<u64>> = Vec::new();
     let (mut good, mut bad) = (0, 0);
     println!(
         "robot check: `{}` with --oracle {}, {} worlds",
@@ -235,7 +247,7 @@ fn check(args: CheckArgs) -> super::CliResult {
         choice.algorithm.name,
         worlds.len()
     );
-    for (name, world) in &worlds {
+    for (k, (name, world)) in worlds.iter().enumerate() {
         let world = Arc::new(world.clone());
         let out = clew::run::run(&world, &choice, Some(args.max_crossings), &mut clew::body::NullSink);
         let base = builtin
@@ -267,13 +279,21 @@ fn check(args: CheckArgs) -> super::CliResult {
             (Some(Halt::Fault(why)), _) => (false, format!("PROTOCOL OR RULE VIOLATION: {why}")),
             (Some(h), _) => (false, format!("STOPPED: {h}")),
         };
+        crossings.push(out.correct().then(|| out.costs.total()));
+        // A twin differs from its world only in what the robot cannot sense.
+        let twin_note = match twin_of[k].map(|i| crossings[i]) {
+            Some(Some(c)) if Some(c) != crossings[k] => format!(
+                "; note: {c} crossings on the world it is a twin of (a deterministic robot makes the same)"
+            ),
+            _ => String::new(),
+        };
         if ok {
             good += 1;
         } else {
             bad += 1;
         }
         println!(
-            "{} {} (n={}, m={}): {verdict}{beside}",
+            "{} {} (n={}, m={}): {verdict}{beside}{twin_note}",
             if ok { "ok  " } else { "FAIL" },
             clew::text::echo(name),
             world.n(),

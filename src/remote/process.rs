@@ -41,6 +41,8 @@ pub struct Child {
     buf: Vec<u8>,
     /// Where the next line starts in `buf`.
     start: usize,
+    /// The last line returned, in `buf` until the next `recv`.
+    last: std::ops::Range<usize>,
     max_line: usize,
     /// Collects the robot's stderr when it goes to `--robot-log`.
     log: Option<JoinHandle<Vec<u8>>>,
@@ -143,6 +145,7 @@ impl Child {
             stdout,
             buf: Vec::with_capacity(4096),
             start: 0,
+            last: 0..0,
             max_line,
             log,
             reaped: None,
@@ -191,6 +194,7 @@ impl Child {
                 let end = scanned + i;
                 let line = self.start..end;
                 self.start = end + 1;
+                self.last = line.clone();
                 return Ok(&self.buf[line]);
             }
             scanned = self.buf.len();
@@ -200,6 +204,7 @@ impl Child {
             // Move the unread part to the front before reading more, so the
             // buffer holds at most about one line.
             if self.start > 0 {
+                self.last = 0..0;
                 self.buf.drain(..self.start);
                 scanned -= self.start;
                 self.start = 0;
@@ -232,6 +237,11 @@ impl Child {
                 }
             }
         }
+    }
+
+    /// The line the last `recv` returned (for a fault message).
+    pub fn last_line(&self) -> &[u8] {
+        self.buf.get(self.last.clone()).unwrap_or_default()
     }
 
     /// Closes the robot's input: the end of the exchange.

@@ -159,9 +159,10 @@ impl Session<'_> {
             let action = action.map_err(Halt::Fault)?;
             let line = self.line;
             let next = act(&self.remote.oracle, robot, action).map_err(|h| match h {
-                Halt::Misuse(why) | Halt::Fault(why) => {
-                    Halt::Fault(format!("line {line}: the robot broke a rule: {why}"))
-                }
+                Halt::Misuse(why) | Halt::Fault(why) => Halt::Fault(format!(
+                    "line {line}: the robot broke a rule: {why}: `{}`",
+                    crate::text::echo(&String::from_utf8_lossy(self.child.last_line()))
+                )),
                 other => other,
             })?;
             match next {

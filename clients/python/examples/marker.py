@@ -35,24 +35,34 @@ class Marker:
         self.r.go((door - self.ref) % len(self.doors[self.at]), intent)
         self.at, self.ref = to
 
-    def path(self, target):
-        """Map doors of a shortest path from here to `target` (BFS, doors in order)."""
+    def bfs(self):
+        """Distances and BFS parents from here over explored doors, doors in order."""
         parent = {self.at: None}
+        dist = {self.at: 0}
         queue = deque([self.at])
         while queue:
             v = queue.popleft()
-            if v == target:
-                break
             for i, d in enumerate(self.doors[v]):
                 if isinstance(d, tuple) and d[0] not in parent:
                     parent[d[0]] = (v, i)
+                    dist[d[0]] = dist[v] + 1
                     queue.append(d[0])
+        return dist, parent
+
+    def path(self, target):
+        """Map doors of a shortest path from here to `target`."""
+        _, parent = self.bfs()
         steps = []
         v = target
         while parent[v] is not None:
             v, i = parent[v]
             steps.append(i)
         return steps[::-1]
+
+    def closest(self, vertices):
+        """The nearest of `vertices` from here (ties to the lowest)."""
+        dist, _ = self.bfs()
+        return min(vertices, key=lambda v: (dist[v], v))
 
     def go_to(self, target, intent, look=False):
         """Walk to `target`; with `look`, stop early at the marker. Returns
@@ -67,11 +77,11 @@ class Marker:
         return [i for i, d in enumerate(self.doors[v]) if d is OPEN]
 
     def closest_open(self):
-        order = sorted(range(len(self.doors)), key=lambda v: (len(self.path(v)), v))
-        for v in order:
-            if self.open_doors(v):
-                return v, self.open_doors(v)[0]
-        return None
+        with_open = [v for v in range(len(self.doors)) if OPEN in self.doors[v]]
+        if not with_open:
+            return None
+        v = self.closest(with_open)
+        return v, self.open_doors(v)[0]
 
     # The algorithm.
 
@@ -117,7 +127,7 @@ class Marker:
         found = x if r.marker else None
         left = set(candidates) - {x}
         while found is None and left:
-            nxt = min(left, key=lambda v: (len(self.path(v)), v))
+            nxt = self.closest(left)
             r.visit(nxt)
             seen = self.go_to(nxt, "validate", look=True)
             if seen is not None:
