@@ -53,7 +53,10 @@ fn main() {
             .0
     };
     let rows: Vec<(&str, Choice)> = vec![
-        ("knots-door (built-in)", Choice::new("knots-door", None).unwrap()),
+        (
+            "knots-door (built-in)",
+            Choice::new("knots-door", None).unwrap(),
+        ),
         ("knots-door (robot)", robot("dfs", "knots-door")),
         ("go, one per message", robot("go 300000", "none")),
         ("walk, 1000 per message", robot("walk 5000000 1000", "none")),

@@ -43,7 +43,13 @@ fn the_python_dfs_robot_makes_knots_doors_events_on_every_shipped_scenario() {
         let mut theirs: Vec<Event> = Vec::new();
         let a = run(&s.world, &dfs, None, &mut mine);
         let b = run(&s.world, &builtin, None, &mut theirs);
-        assert!(a.correct(), "{}: {:?} {:?}", path.display(), a.halt, a.check);
+        assert!(
+            a.correct(),
+            "{}: {:?} {:?}",
+            path.display(),
+            a.halt,
+            a.check
+        );
         assert_eq!(a.costs, b.costs, "{}", path.display());
         assert_eq!(mine, theirs, "{}: the event streams differ", path.display());
     }
@@ -59,7 +65,11 @@ fn clew(args: &[&str]) -> std::process::Output {
 
 #[test]
 fn run_json_of_the_robot_equals_the_builtins_but_for_its_name() {
-    for s in ["scenarios/office.ron", "scenarios/petersen.ron", "scenarios/parallel.ron"] {
+    for s in [
+        "scenarios/office.ron",
+        "scenarios/petersen.ron",
+        "scenarios/parallel.ron",
+    ] {
         let r = clew(&["run", s, "--robot", DFS, "--oracle", "knots-door", "--json"]);
         let b = clew(&["run", s, "--algo", "knots-door", "--json"]);
         assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
@@ -75,10 +85,20 @@ fn a_robot_trace_replays_verifies_and_reruns() {
     let t = dir.path().join("t.ron");
     let t = t.to_str().unwrap();
     let out = clew(&[
-        "run", "scenarios/lattice-4x4.ron", "--robot", DFS, "--oracle", "knots-door",
-        "--trace-out", t,
+        "run",
+        "scenarios/lattice-4x4.ron",
+        "--robot",
+        DFS,
+        "--oracle",
+        "knots-door",
+        "--trace-out",
+        t,
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let file = clew::trace::load(Path::new(t)).unwrap();
     assert_eq!(file.algorithm, "robot/knots-door");
     let timeline = file.timeline().unwrap();
@@ -102,26 +122,50 @@ fn narration_is_advisory_a_robot_that_narrates_nonsense_still_replays() {
     let t = dir.path().join("t.ron");
     let t = t.to_str().unwrap();
     let out = clew(&[
-        "run", "scenarios/cycle-4.ron", "--robot",
-        "python3 tests/data/robots/liar.py", "--oracle", "knots-door", "--trace-out", t,
+        "run",
+        "scenarios/cycle-4.ron",
+        "--robot",
+        "python3 tests/data/robots/liar.py",
+        "--oracle",
+        "knots-door",
+        "--trace-out",
+        t,
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let timeline = clew::trace::load(Path::new(t)).unwrap().timeline().unwrap();
     assert!(timeline.head().activity().ignored > 0);
 }
 
 #[test]
 fn the_tutorial_robot_is_in_the_docs_verbatim_and_costs_what_knots_door_costs() {
-    let code = std::fs::read_to_string(root().join("clients/python/examples/first_robot.py")).unwrap();
+    let code =
+        std::fs::read_to_string(root().join("clients/python/examples/first_robot.py")).unwrap();
     let doc = std::fs::read_to_string(root().join("docs/robots.md")).unwrap();
-    assert!(doc.contains(&format!("```python\n{code}```")), "docs/robots.md shows first_robot.py as it is");
-    let first = robot("python3 clients/python/examples/first_robot.py", "knots-door", None);
+    assert!(
+        doc.contains(&format!("```python\n{code}```")),
+        "docs/robots.md shows first_robot.py as it is"
+    );
+    let first = robot(
+        "python3 clients/python/examples/first_robot.py",
+        "knots-door",
+        None,
+    );
     let builtin = Choice::new("knots-door", None).unwrap();
     for path in scenarios() {
         let s = clew::scenario::load(&path).unwrap();
         let a = run(&s.world, &first, None, &mut clew::body::NullSink);
         let b = run(&s.world, &builtin, None, &mut clew::body::NullSink);
-        assert!(a.correct(), "{}: {:?} {:?}", path.display(), a.halt, a.check);
+        assert!(
+            a.correct(),
+            "{}: {:?} {:?}",
+            path.display(),
+            a.halt,
+            a.check
+        );
         assert_eq!(a.costs, b.costs, "{}", path.display());
     }
 }
@@ -129,7 +173,16 @@ fn the_tutorial_robot_is_in_the_docs_verbatim_and_costs_what_knots_door_costs() 
 #[test]
 fn the_marker_robot_maps_or_gives_up_and_is_never_wrong() {
     let marker = robot("python3 clients/python/examples/marker.py", "marker", None);
-    for name in ["office", "petersen", "lattice-4x4", "tree", "self-loop", "cycle-6", "torus-4x4", "one-room"] {
+    for name in [
+        "office",
+        "petersen",
+        "lattice-4x4",
+        "tree",
+        "self-loop",
+        "cycle-6",
+        "torus-4x4",
+        "one-room",
+    ] {
         let s = clew::scenario::load(&root().join(format!("scenarios/{name}.ron"))).unwrap();
         let out = run(&s.world, &marker, None, &mut clew::body::NullSink);
         assert!(out.correct(), "{name}: {:?} {:?}", out.halt, out.check);
@@ -153,13 +206,21 @@ fn robot_check_passes_the_dfs_robot_and_fails_a_wrong_one() {
     assert!(text.contains("two rooms, three parallel doors"));
     assert!(text.contains(" 0 failed"));
     let bad = clew(&[
-        "robot", "check", "python3 tests/data/robots/fault.py wrong_map", "--oracle", "knots-door",
+        "robot",
+        "check",
+        "python3 tests/data/robots/fault.py wrong_map",
+        "--oracle",
+        "knots-door",
     ]);
     assert_eq!(bad.status.code(), Some(1));
     let text = String::from_utf8_lossy(&bad.stdout);
     assert!(text.contains("FAIL office (n=8, m=9): WRONG MAP"), "{text}");
     let rule = clew(&[
-        "robot", "check", "python3 tests/data/robots/fault.py bad_door", "--oracle", "knots-door",
+        "robot",
+        "check",
+        "python3 tests/data/robots/fault.py bad_door",
+        "--oracle",
+        "knots-door",
     ]);
     assert_eq!(rule.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&rule.stdout).contains("PROTOCOL OR RULE VIOLATION: line 1"));
@@ -175,11 +236,18 @@ fn the_rust_example_robot_equals_knots_door() {
     assert!(built.success());
     let exe = root().join("target/debug/examples/rust_robot");
     let exe = exe.to_str().unwrap();
-    for s in ["scenarios/office.ron", "scenarios/self-loop.ron", "scenarios/holes-10x10.ron"] {
+    for s in [
+        "scenarios/office.ron",
+        "scenarios/self-loop.ron",
+        "scenarios/holes-10x10.ron",
+    ] {
         let r = clew(&["run", s, "--robot", exe, "--oracle", "knots-door", "--json"]);
         let b = clew(&["run", s, "--algo", "knots-door", "--json"]);
         assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
         let r = String::from_utf8(r.stdout).unwrap();
-        assert_eq!(r.replace("robot/knots-door", "knots-door"), String::from_utf8(b.stdout).unwrap());
+        assert_eq!(
+            r.replace("robot/knots-door", "knots-door"),
+            String::from_utf8(b.stdout).unwrap()
+        );
     }
 }

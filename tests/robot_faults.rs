@@ -28,7 +28,14 @@ fn clew(args: &[&str]) -> std::process::Output {
 /// checks the exit code and that stderr is one line containing `want`.
 fn expect(mode: &str, oracle: &[&str], code: i32, want: &str) {
     let robot = format!("{FAULT} {mode}");
-    let mut args = vec!["run", "scenarios/office.ron", "--robot", &robot, "--robot-timeout", "2"];
+    let mut args = vec![
+        "run",
+        "scenarios/office.ron",
+        "--robot",
+        &robot,
+        "--robot-timeout",
+        "2",
+    ];
     args.extend(["--oracle"]);
     args.extend(oracle);
     let out = clew(&args);
@@ -36,57 +43,126 @@ fn expect(mode: &str, oracle: &[&str], code: i32, want: &str) {
     let ours: Vec<&str> = err.lines().filter(|l| l.starts_with("clew:")).collect();
     assert_eq!(out.status.code(), Some(code), "{mode}: {err}");
     assert_eq!(ours.len(), 1, "{mode}: one line from clew: {err}");
-    assert!(ours[0].contains(want), "{mode}: `{}` lacks `{want}`", ours[0]);
+    assert!(
+        ours[0].contains(want),
+        "{mode}: `{}` lacks `{want}`",
+        ours[0]
+    );
     assert!(!err.contains("panicked"), "{mode}: {err}");
 }
 
 #[test]
 fn a_crash_is_a_fault_with_the_exit_status() {
-    expect("crash", &["knots-door"], 3, "robot fault: the robot ended (exit status 7) after line 1");
+    expect(
+        "crash",
+        &["knots-door"],
+        3,
+        "robot fault: the robot ended (exit status 7) after line 1",
+    );
 }
 
 #[test]
 fn a_hang_is_a_fault_after_the_timeout() {
-    expect("hang", &["knots-door"], 3, "did not answer within 2 s (--robot-timeout)");
+    expect(
+        "hang",
+        &["knots-door"],
+        3,
+        "did not answer within 2 s (--robot-timeout)",
+    );
 }
 
 #[test]
 fn a_flood_without_newlines_is_a_fault() {
-    expect("flood", &["knots-door"], 3, "a line longer than 64 MiB without a newline");
+    expect(
+        "flood",
+        &["knots-door"],
+        3,
+        "a line longer than 64 MiB without a newline",
+    );
 }
 
 #[test]
 fn a_robot_that_writes_and_never_reads_is_a_fault() {
-    expect("flood_lines", &["knots-door"], 3, "did not read its input for 2 s");
+    expect(
+        "flood_lines",
+        &["knots-door"],
+        3,
+        "did not read its input for 2 s",
+    );
 }
 
 #[test]
 fn malformed_json_and_unknown_actions_are_faults_naming_the_line() {
-    expect("malformed", &["knots-door"], 3, "line 2: not a protocol message");
+    expect(
+        "malformed",
+        &["knots-door"],
+        3,
+        "line 2: not a protocol message",
+    );
     expect("malformed", &["knots-door"], 3, "`{this is not json`");
     expect("unknown", &["knots-door"], 3, "unknown variant `teleport`");
 }
 
 #[test]
 fn broken_rules_are_faults() {
-    expect("bad_door", &["knots-door"], 3, "door 7 does not exist here: the vertex has degree 2");
-    expect("tie", &["none"], 3, "this robot has no string (--oracle none)");
-    expect("knot", &["circumference"], 3, "a knot needs an unbounded string");
-    expect("untie_fixed", &["fixed-epsilon"], 3, "the string of --oracle fixed-epsilon is fixed");
-    expect("take_fixed_marker", &["fixed-marker"], 3, "the marker of --oracle fixed-marker is fixed");
-    expect("bad_map", &["knots-door"], 3, "the map sent with `done` has the wrong form");
+    expect(
+        "bad_door",
+        &["knots-door"],
+        3,
+        "door 7 does not exist here: the vertex has degree 2",
+    );
+    expect(
+        "tie",
+        &["none"],
+        3,
+        "this robot has no string (--oracle none)",
+    );
+    expect(
+        "knot",
+        &["circumference"],
+        3,
+        "a knot needs an unbounded string",
+    );
+    expect(
+        "untie_fixed",
+        &["fixed-epsilon"],
+        3,
+        "the string of --oracle fixed-epsilon is fixed",
+    );
+    expect(
+        "take_fixed_marker",
+        &["fixed-marker"],
+        3,
+        "the marker of --oracle fixed-marker is fixed",
+    );
+    expect(
+        "bad_map",
+        &["knots-door"],
+        3,
+        "the map sent with `done` has the wrong form",
+    );
 }
 
 #[test]
 fn a_wrong_map_and_a_give_up_are_failed_runs_not_faults() {
     expect("wrong_map", &["knots-door"], 1, "the map is WRONG");
-    expect("give_up", &["knots-door"], 1, "the robot gave up: this world is too hard");
+    expect(
+        "give_up",
+        &["knots-door"],
+        1,
+        "the robot gave up: this world is too hard",
+    );
 }
 
 #[test]
 fn a_go_short_of_string_is_refused_not_a_fault() {
     // The walk's second step needs a second segment of a 1-edge string.
-    expect("walk_refused", &["bounded", "--length", "1"], 1, "walked 1, ok False");
+    expect(
+        "walk_refused",
+        &["bounded", "--length", "1"],
+        1,
+        "walked 1, ok False",
+    );
 }
 
 #[test]
@@ -96,8 +172,14 @@ fn a_trace_is_written_up_to_the_fault_and_replays() {
     let t = t.to_str().unwrap();
     let robot = format!("{FAULT} crash");
     let out = clew(&[
-        "run", "scenarios/office.ron", "--robot", &robot, "--oracle", "knots-door",
-        "--trace-out", t,
+        "run",
+        "scenarios/office.ron",
+        "--robot",
+        &robot,
+        "--oracle",
+        "knots-door",
+        "--trace-out",
+        t,
     ]);
     assert_eq!(out.status.code(), Some(3));
     let trace = clew::trace::load(Path::new(t)).unwrap();
@@ -117,8 +199,14 @@ fn the_robots_stderr_goes_to_robot_log_and_an_existing_log_is_kept() {
     let robot = format!("{FAULT} crash");
     let run = |extra: &[&str]| {
         let mut args = vec![
-            "run", "scenarios/office.ron", "--robot", &robot, "--oracle", "knots-door",
-            "--robot-log", log,
+            "run",
+            "scenarios/office.ron",
+            "--robot",
+            &robot,
+            "--oracle",
+            "knots-door",
+            "--robot-log",
+            log,
         ];
         args.extend(extra);
         clew(&args)
@@ -139,15 +227,25 @@ fn bad_usage_is_exit_2() {
     for (args, want) in [
         (vec!["--oracle", "nope"], "unknown algorithm `nope`"),
         (vec!["--oracle", "bounded"], "needs a string length"),
-        (vec!["--robot-timeout", "soon"], "is not a number of seconds"),
-        (vec!["--robot-timeout", "0"], "not a usable number of seconds"),
+        (
+            vec!["--robot-timeout", "soon"],
+            "is not a number of seconds",
+        ),
+        (
+            vec!["--robot-timeout", "0"],
+            "not a usable number of seconds",
+        ),
         (vec!["--algo", "knots-door"], "cannot be used with"),
     ] {
         let mut a = vec!["run", "scenarios/office.ron", "--robot", "true"];
         a.extend(&args);
         let out = clew(&a);
         assert_eq!(out.status.code(), Some(2), "{args:?}");
-        assert!(String::from_utf8_lossy(&out.stderr).contains(want), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            String::from_utf8_lossy(&out.stderr).contains(want),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
     }
     let out = clew(&["run", "scenarios/office.ron", "--robot", " "]);
     assert_eq!(out.status.code(), Some(2));
@@ -176,10 +274,19 @@ fn no_robot_process_is_left_behind() {
             stderr: clew::remote::Stderr::Null,
             ..Options::default()
         };
-        let (choice, _) = clew::remote::choice(&command, "knots-door", None, None, options).unwrap();
+        let (choice, _) =
+            clew::remote::choice(&command, "knots-door", None, None, options).unwrap();
         let out = clew::run::run(&s.world, &choice, None, &mut clew::body::NullSink);
-        assert!(matches!(out.halt, Some(Halt::Fault(_))), "{mode}: {:?}", out.halt);
-        let pid: i32 = std::fs::read_to_string(&pidfile).unwrap().trim().parse().unwrap();
+        assert!(
+            matches!(out.halt, Some(Halt::Fault(_))),
+            "{mode}: {:?}",
+            out.halt
+        );
+        let pid: i32 = std::fs::read_to_string(&pidfile)
+            .unwrap()
+            .trim()
+            .parse()
+            .unwrap();
         assert!(!alive(pid), "{mode}: robot process {pid} is still there");
     }
 }
@@ -189,8 +296,12 @@ fn the_whole_run_timeout_stops_a_robot_that_never_finishes() {
     // flood_lines walks door 0 forever, answering fast: only the whole-run
     // limit stops it (or its not reading, whichever comes first).
     let out = clew(&[
-        "run", "scenarios/office.ron", "--robot", "python3 tests/data/robots/walker.py",
-        "--robot-timeout", "5,1",
+        "run",
+        "scenarios/office.ron",
+        "--robot",
+        "python3 tests/data/robots/walker.py",
+        "--robot-timeout",
+        "5,1",
     ]);
     assert_eq!(out.status.code(), Some(3));
     assert!(String::from_utf8_lossy(&out.stderr).contains("whole-run limit of 1 s"));
@@ -199,8 +310,12 @@ fn the_whole_run_timeout_stops_a_robot_that_never_finishes() {
 #[test]
 fn max_crossings_stops_a_robot_as_a_builtin() {
     let out = clew(&[
-        "run", "scenarios/office.ron", "--robot", "python3 tests/data/robots/walker.py",
-        "--max-crossings", "100",
+        "run",
+        "scenarios/office.ron",
+        "--robot",
+        "python3 tests/data/robots/walker.py",
+        "--max-crossings",
+        "100",
     ]);
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--max-crossings 100"));

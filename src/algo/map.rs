@@ -165,7 +165,11 @@ impl Map {
             }
             map.first.push(map.doors.len() as u32);
         }
-        let ends = map.doors.iter().filter(|d| matches!(d, Door::To(_))).count();
+        let ends = map
+            .doors
+            .iter()
+            .filter(|d| matches!(d, Door::To(_)))
+            .count();
         map.edges = ends / 2;
         map
     }

@@ -251,11 +251,16 @@ pub trait External: Send + Sync {
 /// What makes a [`Choice`] a robot program rather than a built-in: its
 /// display name and, for a live run, the runner (`None` when replaying a
 /// recorded robot run, which needs no program).
-#[derive(Clone)]
 pub struct Program {
     pub name: String,
     pub runner: Option<std::sync::Arc<dyn External>>,
 }
+
+/// The program of every recorded robot run: nothing to run.
+static REPLAYED: Program = Program {
+    name: String::new(),
+    runner: None,
+};
 
 /// How a trace names a robot run: `robot/ORACLE` (with the oracle's length
 /// in the trace's `length`).
@@ -263,16 +268,19 @@ pub const ROBOT_PREFIX: &str = "robot/";
 
 /// An algorithm with its parameters checked. For a robot program,
 /// `algorithm` is the algorithm whose oracle it carries (or [`NO_ORACLE`]).
-#[derive(Clone)]
+/// A program is `'static` so that a choice stays `Copy`, as all of clew
+/// passes it: [`Choice::robot`] leaks one small `Program` per robot
+/// program started (one per `--robot`), not per run.
+#[derive(Clone, Copy)]
 pub struct Choice {
     pub algorithm: &'static Algorithm,
     pub params: Params,
-    pub program: Option<Program>,
+    pub program: Option<&'static Program>,
 }
 
 impl std::fmt::Debug for Choice {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        if let Some(p) = &self.program {
+        if let Some(p) = self.program {
             write!(f, "robot `{}` ", p.name)?;
         }
         write!(f, "{}{:?}", self.algorithm.name, self.params)
@@ -283,22 +291,34 @@ impl Choice {
     /// A robot program carrying the oracle of algorithm `oracle` (or `none`),
     /// its length checked as for that algorithm.
     pub fn robot(oracle: &str, length: Option<u32>, program: Program) -> Result<Choice, String> {
-        let base = if oracle == NO_ORACLE.name {
+        let base = Choice::robot_base(oracle, length)?;
+        Ok(Choice {
+            program: Some(Box::leak(Box::new(program))),
+            ..base
+        })
+    }
+
+    /// The choice of a recorded robot run: its oracle, no program.
+    fn replayed(oracle: &str, length: Option<u32>) -> Result<Choice, String> {
+        let base = Choice::robot_base(oracle, length)?;
+        Ok(Choice {
+            program: Some(&REPLAYED),
+            ..base
+        })
+    }
+
+    fn robot_base(oracle: &str, length: Option<u32>) -> Result<Choice, String> {
+        if oracle == NO_ORACLE.name {
             if length.is_some() {
                 return Err("`--oracle none` takes no string length; drop --length".into());
             }
-            Choice {
+            return Ok(Choice {
                 algorithm: &NO_ORACLE,
                 params: Params { length },
                 program: None,
-            }
-        } else {
-            Choice::new(oracle, length).map_err(|e| format!("--oracle: {e}, or `none`"))?
-        };
-        Ok(Choice {
-            program: Some(program),
-            ..base
-        })
+            });
+        }
+        Choice::new(oracle, length).map_err(|e| format!("--oracle: {e}, or `none`"))
     }
 
     /// Whether this is a robot program (live or replayed).
@@ -308,7 +328,7 @@ impl Choice {
 
     /// The name a trace records: the algorithm's, or `robot/ORACLE`.
     pub fn trace_name(&self) -> String {
-        match &self.program {
+        match self.program {
             Some(_) => format!("{ROBOT_PREFIX}{}", self.algorithm.name),
             None => self.algorithm.name.to_string(),
         }
@@ -318,11 +338,7 @@ impl Choice {
     /// (a recorded robot run) gives a robot choice with no runner.
     pub fn new(name: &str, length: Option<u32>) -> Result<Choice, String> {
         if let Some(oracle) = name.strip_prefix(ROBOT_PREFIX) {
-            let program = Program {
-                name: "robot".into(),
-                runner: None,
-            };
-            return Choice::robot(oracle, length, program);
+            return Choice::replayed(oracle, length);
         }
         let algorithm = named(name).ok_or_else(|| {
             let names: Vec<_> = ALGORITHMS.iter().map(|a| a.name).collect();
@@ -366,7 +382,8 @@ impl Choice {
     /// `name` or `name --length L`, as a user would type it; a robot
     /// program as `NAME --oracle O [--length L]`.
     pub fn label(&self) -> String {
-        let base = match &self.program {
+        let base = match self.program {
+            Some(p) if p.name.is_empty() => format!("robot --oracle {}", self.algorithm.name),
             Some(p) => format!("{} --oracle {}", p.name, self.algorithm.name),
             None => self.name().to_string(),
         };

@@ -112,7 +112,7 @@ pub fn run(args: CompareArgs) -> CliResult {
     let side = |choice: Choice| {
         let live = clew::run::spawn(
             std::sync::Arc::clone(&scenario.world),
-            choice.clone(),
+            choice,
             args.max_crossings,
             BUFFER,
         );

@@ -133,10 +133,12 @@ pub fn run(cmd: RobotCmd) -> super::CliResult {
 
 /// The worlds of a conformance run, by name.
 type Named = (String, clew::world::World);
+/// The worlds, and the twins with the index of the world each is a twin of.
+type Worlds = (Vec<Named>, Vec<(usize, Named)>);
 
 /// The worlds of a conformance run, and the twins, each with the index of
 /// the world it is a twin of.
-fn worlds(dir: Option<&Path>) -> Result<(Vec<Named>, Vec<(usize, Named)>), Failure> {
+fn worlds(dir: Option<&Path>) -> Result<Worlds, Failure> {
     use clew::world::{self, World};
     let mut out: Vec<(String, World)> = Vec::new();
     let dir_given = dir.is_some();
@@ -166,7 +168,8 @@ fn worlds(dir: Option<&Path>) -> Result<(Vec<Named>, Vec<(usize, Named)>), Failu
         out.push((format!("cycle {n}"), built(world::cycle(n))?));
     }
     for seed in [1, 2, 3] {
-        let holes = clew::scenario::Holes::draw(7, 7, 0.2, seed).map_err(|e| Failure::failed(e.to_string()))?;
+        let holes = clew::scenario::Holes::draw(7, 7, 0.2, seed)
+            .map_err(|e| Failure::failed(e.to_string()))?;
         out.push((
             format!("7x7 lattice, 20% holes, seed {seed}"),
             built(world::lattice(7, 7, holes.present()))?,
@@ -175,7 +178,13 @@ fn worlds(dir: Option<&Path>) -> Result<(Vec<Named>, Vec<(usize, Named)>), Failu
     // Multigraphs: parallel edges, self-loops, a bouquet.
     out.push((
         "two rooms, three parallel doors".into(),
-        built(world::from_rotation(2, &[(0, 1), (0, 1), (0, 1)], &[vec![0, 1, 2], vec![2, 1, 0]], 0, 0))?,
+        built(world::from_rotation(
+            2,
+            &[(0, 1), (0, 1), (0, 1)],
+            &[vec![0, 1, 2], vec![2, 1, 0]],
+            0,
+            0,
+        ))?,
     ));
     out.push((
         "a room with two self-loops and a tail".into(),
@@ -249,16 +258,29 @@ fn check(args: CheckArgs) -> super::CliResult {
     );
     for (k, (name, world)) in worlds.iter().enumerate() {
         let world = Arc::new(world.clone());
-        let out = clew::run::run(&world, &choice, Some(args.max_crossings), &mut clew::body::NullSink);
-        let base = builtin
-            .as_ref()
-            .map(|b| clew::run::run(&world, b, Some(args.max_crossings), &mut clew::body::NullSink));
+        let out = clew::run::run(
+            &world,
+            &choice,
+            Some(args.max_crossings),
+            &mut clew::body::NullSink,
+        );
+        let base = builtin.as_ref().map(|b| {
+            clew::run::run(
+                &world,
+                b,
+                Some(args.max_crossings),
+                &mut clew::body::NullSink,
+            )
+        });
         let beside = match &base {
             Some(b) if b.correct() => format!("; {} {}", b_name(&builtin), b.costs.total()),
             Some(b) => format!(
                 "; {} cannot finish ({})",
                 b_name(&builtin),
-                b.halt.as_ref().map(|h| h.to_string()).unwrap_or_else(|| "wrong map".into())
+                b.halt
+                    .as_ref()
+                    .map(|h| h.to_string())
+                    .unwrap_or_else(|| "wrong map".into())
             ),
             None => String::new(),
         };
@@ -269,9 +291,19 @@ fn check(args: CheckArgs) -> super::CliResult {
             (Some(Halt::Cannot(why)), _) => {
                 // A give-up is fine where the built-in cannot finish either,
                 // or with no oracle at all (Section III), until `mappable`.
-                let excused = !maps_all
-                    && (builtin.is_none() || base.as_ref().is_some_and(|b| !b.correct()));
-                (excused, format!("{}: {why}", if excused { "gave up (accepted)" } else { "GAVE UP" }))
+                let excused =
+                    !maps_all && (builtin.is_none() || base.as_ref().is_some_and(|b| !b.correct()));
+                (
+                    excused,
+                    format!(
+                        "{}: {why}",
+                        if excused {
+                            "gave up (accepted)"
+                        } else {
+                            "GAVE UP"
+                        }
+                    ),
+                )
             }
             (Some(Halt::Fault(why)), _) if why.contains("--robot-timeout") => {
                 (false, format!("TIME-OUT: {why}"))

@@ -49,16 +49,20 @@ pub struct RunArgs {
 const LONG_RUN: u64 = 2_000_000_000;
 
 pub fn run(args: RunArgs) -> CliResult {
-    let (choice, remote) = match args
-        .robot
-        .choice(args.length, clew::remote::Stderr::Inherit, args.force)?
-    {
-        Some((choice, remote)) => (choice, Some(remote)),
-        None => {
-            let name = args.algo.as_deref().unwrap_or_default();
-            (Choice::new(name, args.length).map_err(Failure::input)?, None)
-        }
-    };
+    let (choice, remote) =
+        match args
+            .robot
+            .choice(args.length, clew::remote::Stderr::Inherit, args.force)?
+        {
+            Some((choice, remote)) => (choice, Some(remote)),
+            None => {
+                let name = args.algo.as_deref().unwrap_or_default();
+                (
+                    Choice::new(name, args.length).map_err(Failure::input)?,
+                    None,
+                )
+            }
+        };
     let scenario = clew::scenario::load(&args.scenario).map_err(Failure::input)?;
     // Before the run, so that an unusable path fails at once, not after it.
     for out in args.map_out.iter().chain(&args.trace_out) {

@@ -154,7 +154,7 @@ fn live(
 ) -> CliResult {
     let handle = clew::run::spawn(
         std::sync::Arc::clone(&scenario.world),
-        choice.clone(),
+        choice,
         max_crossings,
         BUFFER,
     );

@@ -99,10 +99,7 @@ fn at(file: &Path, step: usize, event: bool) -> CliResult {
 /// Reruns a trace: exit 0 when identical, 1 when not, 2 for a bad file.
 pub fn verify(file: &Path, robot: Option<&str>, robot_timeout: Option<String>) -> CliResult {
     let f = trace::read(file).map_err(Failure::input)?;
-    let mut choice = f
-        .trace
-        .choice()
-        .map_err(|e| Failure::input(f.locate(e)))?;
+    let mut choice = f.trace.choice().map_err(|e| Failure::input(f.locate(e)))?;
     if let Some(command) = robot {
         if !choice.is_robot() {
             return Err(Failure::input(format!(
@@ -122,9 +119,12 @@ pub fn verify(file: &Path, robot: Option<&str>, robot_timeout: Option<String>) -
             .expect("--robot given");
         choice = c;
     }
-    let mut report = trace::check_as(&f.trace, &choice).map_err(|e| Failure::input(f.locate(e)))?;
-    report.contradiction = report.contradiction.map(|c| f.locate(c));
-    if report.consistent() {
+    if choice.program.is_some_and(|p| p.runner.is_none()) {
+        // A robot's trace without its program: every event checked against
+        // the scenario, nothing rerun.
+        f.trace
+            .timeline()
+            .map_err(|e| Failure::failed(f.locate(e)))?;
         println!(
             "{}: consistent with its scenario ({}, {}); a robot program's trace, not rerun: give --robot CMD to rerun it",
             file.display(),
@@ -133,6 +133,8 @@ pub fn verify(file: &Path, robot: Option<&str>, robot_timeout: Option<String>) -
         );
         return Ok(());
     }
+    let mut report = trace::check_as(&f.trace, &choice).map_err(|e| Failure::input(f.locate(e)))?;
+    report.contradiction = report.contradiction.map(|c| f.locate(c));
     if report.identical() {
         println!(
             "{}: identical ({}, {})",
@@ -145,7 +147,7 @@ pub fn verify(file: &Path, robot: Option<&str>, robot_timeout: Option<String>) -
     let at = match &report.verdict {
         trace::Verdict::Diverged { step, .. } => trace::locate_event(&f.text, *step),
         trace::Verdict::SummaryDiffers { .. } => trace::locate_field(&f.text, "summary"),
-        trace::Verdict::Identical | trace::Verdict::NotRerun => None,
+        trace::Verdict::Identical => None,
     };
     let mut message = match at {
         Some((l, c)) => format!("{}:{l}:{c}: {report}", file.display()),

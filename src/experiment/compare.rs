@@ -94,7 +94,7 @@ fn fig4_runs(
                 world: w,
                 algorithm: a,
                 length: None,
-                choice: choice.clone(),
+                choice: *choice,
                 may_stop: false,
             });
         }
@@ -153,7 +153,7 @@ pub fn run(cfg: &Config, progress: OnProgress) -> Result<Compare, Error> {
             world: w,
             algorithm: "circumference",
             length: None,
-            choice: circ.clone(),
+            choice: circ,
             may_stop: false,
         })
         .collect();

@@ -84,7 +84,7 @@ pub fn run(cfg: &Config, holed: bool, progress: OnProgress) -> Result<Fig4, Erro
                 world: w,
                 algorithm: a,
                 length: None,
-                choice: choice.clone(),
+                choice: *choice,
                 may_stop: false,
             });
         }
@@ -101,7 +101,7 @@ pub fn run(cfg: &Config, holed: bool, progress: OnProgress) -> Result<Fig4, Erro
                 world: w,
                 algorithm: a,
                 length: None,
-                choice: choice.clone(),
+                choice,
                 may_stop: true,
             });
         }

@@ -50,7 +50,7 @@ pub fn run(cfg: &Config, progress: OnProgress) -> Result<Fig5, Error> {
             world: w,
             algorithm: "circumference",
             length: None,
-            choice: circ.clone(),
+            choice: circ,
             may_stop: false,
         })
         .collect();

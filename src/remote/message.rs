@@ -162,7 +162,11 @@ impl Senses {
         let marker = oracle.marker != super::oracle::MarkerKind::None;
         Senses {
             degree: robot.degree(),
-            string: if string { robot.string_doors() } else { Vec::new() },
+            string: if string {
+                robot.string_doors()
+            } else {
+                Vec::new()
+            },
             tied: robot
                 .tied_here()
                 .filter(|_| string)

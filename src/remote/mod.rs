@@ -100,11 +100,7 @@ pub fn choice(
     if command.trim().is_empty() {
         return Err("--robot: the command is empty; give the robot program to run".into());
     }
-    let probe = Program {
-        name: String::new(),
-        runner: None,
-    };
-    let base = Choice::robot(oracle, length, probe)?;
+    let base = Choice::new(&format!("{}{oracle}", crate::algo::ROBOT_PREFIX), length)?;
     let remote = Arc::new(Remote {
         command: command.to_string(),
         oracle: Oracle::of(&base),
@@ -115,11 +111,5 @@ pub fn choice(
         name: name.unwrap_or("robot").to_string(),
         runner: Some(remote.clone() as Arc<dyn External>),
     };
-    Ok((
-        Choice {
-            program: Some(program),
-            ..base
-        },
-        remote,
-    ))
+    Ok((Choice::robot(oracle, length, program)?, remote))
 }

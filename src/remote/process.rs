@@ -150,9 +150,12 @@ impl Child {
             log,
             reaped: None,
         };
-        for fd in [c.stdin.as_ref().map(|s| s.as_raw_fd()), Some(c.stdout.as_raw_fd())]
-            .into_iter()
-            .flatten()
+        for fd in [
+            c.stdin.as_ref().map(|s| s.as_raw_fd()),
+            Some(c.stdout.as_raw_fd()),
+        ]
+        .into_iter()
+        .flatten()
         {
             nonblocking(&fd).map_err(|e| format!("cannot set up the robot's pipes: {e}"))?;
         }
@@ -168,7 +171,11 @@ impl Child {
         let nl = [b'\n'];
         let mut tail: &[u8] = &nl;
         while !rest.is_empty() || !tail.is_empty() {
-            let part = if rest.is_empty() { &mut tail } else { &mut rest };
+            let part = if rest.is_empty() {
+                &mut tail
+            } else {
+                &mut rest
+            };
             match stdin.write(part) {
                 Ok(n) => *part = &part[n..],
                 Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => {

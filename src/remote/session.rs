@@ -202,11 +202,13 @@ fn secs(d: Duration) -> String {
 /// Performs one action. A rule the oracle or the world does not allow is a
 /// fault (the caller adds the line); a `go` short of string is refused.
 fn act(oracle: &super::Oracle, robot: &mut Robot, action: Action) -> Result<Next, Halt> {
-    let senses = |robot: &Robot| Next::Answer(Answer {
-        ok: true,
-        senses: Some(Senses::read(robot, oracle)),
-        ..Answer::default()
-    });
+    let senses = |robot: &Robot| {
+        Next::Answer(Answer {
+            ok: true,
+            senses: Some(Senses::read(robot, oracle)),
+            ..Answer::default()
+        })
+    };
     let no_string = || {
         fault(format!(
             "this robot has no string (--oracle {}); choose an oracle with one",
@@ -370,7 +372,9 @@ fn act(oracle: &super::Oracle, robot: &mut Robot, action: Action) -> Result<Next
         Action::Recognise { v } => note(robot, Event::Recognise { v }),
         Action::Done { map } => {
             let map = map_of(&map).map_err(|why| {
-                Halt::Fault(format!("the map sent with `done` has the wrong form: {why}"))
+                Halt::Fault(format!(
+                    "the map sent with `done` has the wrong form: {why}"
+                ))
             })?;
             robot.note(Event::Done)?;
             Ok(Next::End(Ok(map)))

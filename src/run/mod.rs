@@ -64,7 +64,7 @@ pub fn run(
     };
     let body = Body::new(Arc::clone(world), choice.string());
     let mut robot = Robot::new(body, &mut counting, max_crossings);
-    let result = match choice.program.as_ref().map(|p| &p.runner) {
+    let result = match choice.program.map(|p| &p.runner) {
         None => (choice.algorithm.run)(&mut robot, choice.params),
         Some(Some(runner)) => runner.run(&mut robot, choice.params),
         Some(None) => Err(Halt::Misuse(

@@ -20,9 +20,6 @@ pub enum Verdict {
     },
     /// The same events, but the recorded summary is not what the run ends with.
     SummaryDiffers { recorded: Summary, fresh: Summary },
-    /// A robot program's trace, with no program to rerun: only checked
-    /// against its scenario (the [`Report`]'s contradiction says if not).
-    NotRerun,
 }
 
 /// Compares the rerun's events with the recorded ones as they come, and stops
@@ -52,8 +49,8 @@ impl Sink for Compare<'_> {
     }
 }
 
-/// Reruns the trace and compares. A robot program's trace is not rerun
-/// ([`Verdict::NotRerun`]); [`verify_as`] reruns it with its program.
+/// Reruns the trace and compares. A robot program's trace needs its program:
+/// [`verify_as`].
 pub fn verify(trace: &Trace) -> Result<Verdict, TraceError> {
     let choice = trace.choice()?;
     verify_as(trace, &choice)
@@ -62,8 +59,11 @@ pub fn verify(trace: &Trace) -> Result<Verdict, TraceError> {
 /// Reruns the trace with `choice` (the recorded one, or a robot program
 /// carrying the recorded oracle) and compares.
 pub fn verify_as(trace: &Trace, choice: &crate::algo::Choice) -> Result<Verdict, TraceError> {
-    if choice.program.as_ref().is_some_and(|p| p.runner.is_none()) {
-        return Ok(Verdict::NotRerun);
+    if choice.program.is_some_and(|p| p.runner.is_none()) {
+        return Err(TraceError::memory(
+            "a robot program's trace is rerun with its program: give --robot CMD (without it, the trace is only checked against its scenario)",
+        )
+        .about("algorithm"));
     }
     let scenario = trace.scenario()?;
     let mut compare = Compare {
@@ -106,11 +106,6 @@ pub struct Report {
 impl Report {
     pub fn identical(&self) -> bool {
         self.verdict == Verdict::Identical && self.contradiction.is_none()
-    }
-
-    /// Not rerun, but every event agrees with the scenario.
-    pub fn consistent(&self) -> bool {
-        self.verdict == Verdict::NotRerun && self.contradiction.is_none()
     }
 }
 
@@ -157,10 +152,6 @@ impl std::fmt::Display for Report {
             Verdict::SummaryDiffers { recorded, fresh } => write!(
                 f,
                 "the events are identical but the summary differs: recorded {recorded}; the rerun gives {fresh}"
-            )?,
-            Verdict::NotRerun => write!(
-                f,
-                "a robot program's trace, not rerun (give --robot CMD to rerun it)"
             )?,
         }
         if let Some(c) = &self.contradiction {
