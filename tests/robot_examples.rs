@@ -251,3 +251,70 @@ fn the_rust_example_robot_equals_knots_door() {
         );
     }
 }
+
+#[test]
+fn a_robot_is_one_more_series_of_figure_4_crossing_for_crossing_its_builtin() {
+    use clew::experiment::{self, Config, RobotSeries, Which, quiet};
+    let cfg = Config {
+        sizes: vec![3, 4, 5],
+        graphs: 2,
+        algorithms: Some(vec!["knots-door".into()]),
+        robot: Some(RobotSeries {
+            name: "py-dfs",
+            choice: robot(DFS, "knots-door", None),
+        }),
+        ..Config::quick()
+    };
+    let report = experiment::run(Which::Fig4b, &cfg, &quiet).unwrap();
+    let of = |name: &str| -> Vec<_> {
+        report
+            .rows
+            .iter()
+            .filter(|r| r.algorithm == name)
+            .map(|r| (r.seed, r.rows, r.costs, r.correct))
+            .collect()
+    };
+    assert_eq!(of("py-dfs").len(), 6);
+    assert_eq!(of("py-dfs"), of("knots-door"));
+    let md = report
+        .files
+        .iter()
+        .find(|f| f.name.ends_with(".md"))
+        .unwrap();
+    let md = String::from_utf8(md.bytes.clone()).unwrap();
+    assert!(md.contains("| knots-door | py-dfs |"), "{md}");
+    let svg = report
+        .files
+        .iter()
+        .find(|f| f.name.ends_with(".svg"))
+        .unwrap();
+    assert!(String::from_utf8_lossy(&svg.bytes).contains("py-dfs"));
+}
+
+#[test]
+fn experiment_robot_usage_errors_are_exit_2() {
+    for args in [
+        vec!["experiment", "fig5", "--quick", "--robot", DFS],
+        vec![
+            "experiment",
+            "fig4a",
+            "--quick",
+            "--robot",
+            DFS,
+            "--name",
+            "knots-door",
+        ],
+        vec![
+            "experiment",
+            "fig4a",
+            "--quick",
+            "--robot",
+            DFS,
+            "--name",
+            "a,b",
+        ],
+    ] {
+        let out = clew(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+    }
+}

@@ -78,6 +78,15 @@ pub struct ExperimentArgs {
     /// Fail a run that needs more crossings than this.
     #[arg(long)]
     max_crossings: Option<u64>,
+    /// With --robot: the robot's series name in the CSV, plot and tables.
+    #[arg(long, value_name = "N", requires = "robot", default_value = "robot")]
+    name: String,
+    /// With --robot: the string length of its oracle, if it takes one.
+    #[arg(long, value_name = "L", requires = "robot")]
+    length: Option<u32>,
+    /// A robot program as one more series of fig4a and fig4b (docs/robots.md).
+    #[command(flatten)]
+    robot: super::robot::RobotArgs,
 }
 
 /// Parses `3..20,25` into the listed numbers (ranges inclusive).
@@ -147,6 +156,38 @@ fn config(args: &ExperimentArgs) -> Result<Config, Failure> {
     }
     if let Some(m) = args.max_crossings {
         cfg.max_crossings = m;
+    }
+    if args.robot.robot.is_some() {
+        if !matches!(args.which, Target::Fig4a | Target::Fig4b | Target::All) {
+            return Err(Failure::input(
+                "--robot adds a series to fig4a and fig4b (and so to `all`); fig5, table1 and compare take none",
+            ));
+        }
+        if args.robot.robot_log.is_some() {
+            return Err(Failure::input(
+                "--robot-log is not available in experiments, which run many robots at once; drop it",
+            ));
+        }
+        let name = args.name.as_str();
+        let ok = !name.is_empty()
+            && name.len() <= 40
+            && name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || "-_.+".contains(c));
+        if !ok || clew::algo::named(name).is_some() {
+            return Err(Failure::input(format!(
+                "--name `{}`: give a series name of letters, digits and -_.+ (at most 40) that is not a built-in algorithm's",
+                clew::text::echo(name)
+            )));
+        }
+        let (choice, _) = args
+            .robot
+            .choice(args.length, clew::remote::Stderr::Null, false)?
+            .expect("--robot given");
+        cfg.robot = Some(clew::experiment::RobotSeries {
+            name: Box::leak(name.to_string().into_boxed_str()),
+            choice,
+        });
     }
     cfg.validate().map_err(Failure::input)?;
     Ok(cfg)

@@ -41,6 +41,8 @@ pub struct Fig4 {
     pub algorithms: Vec<&'static str>,
     /// The pebble series (none when `--algorithms` picks the strings).
     pub pebbles: Vec<&'static str>,
+    /// A robot program's series (`--robot`), last.
+    pub robots: Vec<&'static str>,
     pub rows: Vec<Row>,
 }
 
@@ -106,6 +108,20 @@ pub fn run(cfg: &Config, holed: bool, progress: OnProgress) -> Result<Fig4, Erro
             });
         }
     }
+    // A robot may give up (kept as an incorrect row, as a pebble's stop);
+    // a wrong map or a fault fails the experiment, naming the world.
+    let robots: Vec<&'static str> = cfg.robot.iter().map(|r| r.name).collect();
+    if let Some(r) = &cfg.robot {
+        for w in 0..lattices.len() {
+            jobs.push(Job {
+                world: w,
+                algorithm: r.name,
+                length: r.choice.params.length,
+                choice: r.choice,
+                may_stop: true,
+            });
+        }
+    }
     progress(Progress::Begin {
         what: which,
         runs: jobs.len(),
@@ -115,6 +131,7 @@ pub fn run(cfg: &Config, holed: bool, progress: OnProgress) -> Result<Fig4, Erro
         holed,
         algorithms,
         pebbles,
+        robots,
         rows,
     })
 }
@@ -169,6 +186,7 @@ impl Fig4 {
         self.algorithms
             .iter()
             .chain(&self.pebbles)
+            .chain(&self.robots)
             .copied()
             .collect()
     }
@@ -187,8 +205,10 @@ impl Fig4 {
             .iter()
             .map(|a| {
                 let pebble = PEBBLES.iter().position(|b| b == a);
+                let robot = self.robots.contains(a);
                 let color = match pebble {
                     Some(i) => FIG4_ALGORITHMS.len() + i,
+                    None if robot => FIG4_ALGORITHMS.len() + PEBBLES.len(),
                     None => FIG4_ALGORITHMS.iter().position(|b| b == a).unwrap_or(0),
                 };
                 let points = self
@@ -245,6 +265,16 @@ impl Fig4 {
                 notes.push(format!(
                     "{p}: {stopped} of {runs} runs stopped because the pebble cannot tell \
                      doors apart; they are left out of its means (correct = false in the CSV)"
+                ));
+            }
+        }
+        for &r in &self.robots {
+            let stopped = self.stopped(r);
+            let runs = self.rows.iter().filter(|x| x.algorithm == r).count();
+            if stopped > 0 {
+                notes.push(format!(
+                    "{r} (a robot program): {stopped} of {runs} runs gave up; they are left out \
+                     of its means (correct = false in the CSV)"
                 ));
             }
         }

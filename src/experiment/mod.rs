@@ -92,6 +92,24 @@ pub struct Config {
     pub algorithms: Option<Vec<String>>,
     /// A run that needs more crossings than this fails the experiment.
     pub max_crossings: u64,
+    /// A robot program (docs/robots.md) run as one more series of Figure
+    /// 4a and 4b, after every built-in run.
+    pub robot: Option<RobotSeries>,
+}
+
+/// A robot program as an experiment series: its name in the CSV, the plot
+/// and the tables, and its choice (a program carrying an oracle).
+#[derive(Clone, Copy, Debug)]
+pub struct RobotSeries {
+    pub name: &'static str,
+    pub choice: crate::algo::Choice,
+}
+
+impl PartialEq for RobotSeries {
+    /// By name and oracle: two programs cannot be compared otherwise.
+    fn eq(&self, other: &RobotSeries) -> bool {
+        self.name == other.name && self.choice.label() == other.choice.label()
+    }
 }
 
 impl Config {
@@ -110,6 +128,7 @@ impl Config {
             seed: 1,
             algorithms: None,
             max_crossings: 200_000_000,
+            robot: None,
         }
     }
 
@@ -192,7 +211,16 @@ impl Config {
             self.seed.wrapping_add(self.graphs as u64 - 1),
             self.fixed_max_k,
             s = self.fig5_size,
-        )
+        ) + &self
+            .robot
+            .map(|r| {
+                format!(
+                    "; the robot program `{}` as a series ({})",
+                    r.name,
+                    r.choice.label()
+                )
+            })
+            .unwrap_or_default()
     }
 }
 
