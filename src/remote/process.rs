@@ -14,7 +14,8 @@ use std::io::{Read, Write};
 use std::os::fd::AsRawFd;
 use std::os::unix::process::{CommandExt, ExitStatusExt};
 use std::process::{ChildStdin, ChildStdout, Command, ExitStatus, Stdio};
-use std::thread::JoinHandle;
+use std::sync::mpsc::Receiver;
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 /// Why talking to the robot failed: the robot's fault, as one line.
@@ -41,11 +42,14 @@ pub struct Child {
     buf: Vec<u8>,
     /// Where the next line starts in `buf`.
     start: usize,
+    /// What each read reads into.
+    chunk: Box<[u8]>,
     /// The last line returned, in `buf` until the next `recv`.
     last: std::ops::Range<usize>,
     max_line: usize,
-    /// Collects the robot's stderr when it goes to `--robot-log`.
-    log: Option<JoinHandle<Vec<u8>>>,
+    /// Collects the robot's stderr when it goes to `--robot-log`: the bytes
+    /// so far, and a signal when the pipe has closed.
+    log: Option<(Arc<Mutex<Vec<u8>>>, Receiver<()>)>,
     reaped: Option<ExitStatus>,
 }
 
@@ -124,8 +128,12 @@ impl Child {
         let stdin = child.stdin.take().expect("piped");
         let stdout = child.stdout.take().expect("piped");
         let log = child.stderr.take().map(|mut err| {
+            let kept = Arc::new(Mutex::new(Vec::new()));
+            let (closed, on_close) = std::sync::mpsc::channel();
+            let sink = Arc::clone(&kept);
+            // Detached: a process that escaped the group may hold the pipe
+            // open, and clew must not wait for it (see `take_log`).
             std::thread::spawn(move || {
-                let mut kept = Vec::new();
                 let mut chunk = [0u8; 8192];
                 // Read to the end even past the limit, so the robot never
                 // blocks on a full stderr pipe.
@@ -133,11 +141,14 @@ impl Child {
                     if n == 0 {
                         break;
                     }
-                    let room = LOG_LIMIT.saturating_sub(kept.len());
-                    kept.extend_from_slice(&chunk[..n.min(room)]);
+                    if let Ok(mut kept) = sink.lock() {
+                        let room = LOG_LIMIT.saturating_sub(kept.len());
+                        kept.extend_from_slice(&chunk[..n.min(room)]);
+                    }
                 }
-                kept
-            })
+                let _ = closed.send(());
+            });
+            (kept, on_close)
         });
         let c = Child {
             child,
@@ -145,6 +156,7 @@ impl Child {
             stdout,
             buf: Vec::with_capacity(4096),
             start: 0,
+            chunk: vec![0; 1 << 16].into_boxed_slice(),
             last: 0..0,
             max_line,
             log,
@@ -222,26 +234,21 @@ impl Child {
             if len == 0 && !wait(&self.stdout, libc::POLLIN, deadline).map_err(PipeFault::Io)? {
                 return Err(PipeFault::Timeout);
             }
-            let room = (self.max_line + 1 - len).clamp(1, 1 << 16);
-            self.buf.resize(len + room, 0);
-            match self.stdout.read(&mut self.buf[len..]) {
-                Ok(0) => {
-                    self.buf.truncate(len);
-                    return Err(PipeFault::Closed);
-                }
-                Ok(n) => self.buf.truncate(len + n),
-                Err(e) => {
-                    self.buf.truncate(len);
-                    match e.kind() {
-                        std::io::ErrorKind::WouldBlock => {
-                            if !wait(&self.stdout, libc::POLLIN, deadline).map_err(PipeFault::Io)? {
-                                return Err(PipeFault::Timeout);
-                            }
+            // Read into a fixed chunk and copy what came: growing `buf` by a
+            // zeroed chunk per read would cost a memset per message.
+            let room = (self.max_line + 1 - len).clamp(1, self.chunk.len());
+            match self.stdout.read(&mut self.chunk[..room]) {
+                Ok(0) => return Err(PipeFault::Closed),
+                Ok(n) => self.buf.extend_from_slice(&self.chunk[..n]),
+                Err(e) => match e.kind() {
+                    std::io::ErrorKind::WouldBlock => {
+                        if !wait(&self.stdout, libc::POLLIN, deadline).map_err(PipeFault::Io)? {
+                            return Err(PipeFault::Timeout);
                         }
-                        std::io::ErrorKind::Interrupted => {}
-                        _ => return Err(PipeFault::Io(e)),
                     }
-                }
+                    std::io::ErrorKind::Interrupted => {}
+                    _ => return Err(PipeFault::Io(e)),
+                },
             }
         }
     }
@@ -294,10 +301,14 @@ impl Child {
         self.reaped = self.child.wait().ok();
     }
 
-    /// The robot's stderr, once it has ended (for `--robot-log`).
+    /// The robot's stderr, once it has ended (for `--robot-log`): waits a
+    /// moment for the pipe to close, then takes what came.
     pub fn take_log(&mut self) -> Option<Vec<u8>> {
         self.kill();
-        self.log.take().and_then(|h| h.join().ok())
+        let (kept, closed) = self.log.take()?;
+        let _ = closed.recv_timeout(Duration::from_secs(1));
+        let bytes = kept.lock().ok().map(|mut k| std::mem::take(&mut *k));
+        bytes
     }
 }
 
@@ -305,9 +316,6 @@ impl Drop for Child {
     fn drop(&mut self) {
         self.stdin = None;
         self.kill();
-        if let Some(h) = self.log.take() {
-            let _ = h.join();
-        }
     }
 }
 
@@ -315,6 +323,7 @@ impl Drop for Child {
 pub fn status_text(status: Option<ExitStatus>) -> String {
     match status {
         Some(s) => match (s.code(), s.signal()) {
+            (Some(127), _) => "exit status 127: command not found?".into(),
             (Some(c), _) => format!("exit status {c}"),
             (None, Some(sig)) => format!("killed by signal {sig}"),
             _ => "an unknown status".into(),
