@@ -168,7 +168,15 @@ pub enum Event {
     },
     /// U is empty: the map is complete.
     Done,
+    /// Free text from a robot program's narration (docs/robots.md): shown
+    /// in the log, never checked. At most [`NOTE_MAX`] characters.
+    Note {
+        text: String,
+    },
 }
+
+/// The longest note a robot may narrate, in characters.
+pub const NOTE_MAX: usize = 200;
 
 impl Event {
     /// Whether this event costs a crossing.

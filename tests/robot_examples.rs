@@ -136,8 +136,20 @@ fn narration_is_advisory_a_robot_that_narrates_nonsense_still_replays() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let timeline = clew::trace::load(Path::new(t)).unwrap().timeline().unwrap();
+    let trace = clew::trace::load(Path::new(t)).unwrap();
+    let note = "a note: with spaces, 100% \"quotes\", ünïcode and a\nnewline";
+    assert!(
+        trace.events.contains(&Event::Note { text: note.into() }),
+        "the note survives the trace"
+    );
+    let timeline = trace.timeline().unwrap();
     assert!(timeline.head().activity().ignored > 0);
+    let at = clew(&["trace", "at", t, "5", "--event"]);
+    let text = String::from_utf8_lossy(&at.stdout);
+    assert!(
+        text.contains(r#"note: a note: with spaces, 100% "quotes", ünïcode and a\nnewline"#),
+        "{text}"
+    );
 }
 
 #[test]

@@ -175,6 +175,10 @@ class Robot:
     def defer(self, v, door):
         self._ask({"do": "defer", "v": v, "door": door})
 
+    def note(self, text):
+        """Free text for clew's log (at most 200 characters are kept)."""
+        self._ask({"do": "note", "text": str(text)})
+
     # The end.
 
     def done(self, doors):

@@ -83,6 +83,10 @@ pub enum Action {
     Recognise {
         v: u32,
     },
+    /// Free text for the log (cut to `event::NOTE_MAX` characters).
+    Note {
+        text: String,
+    },
     /// The end: the robot's map in the exchange JSON, in its own numbering.
     Done {
         map: Exchange,

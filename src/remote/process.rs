@@ -31,6 +31,9 @@ pub enum PipeFault {
     Io(std::io::Error),
 }
 
+/// The robot's stderr so far, and the signal that its pipe has closed.
+type Log = (Arc<Mutex<Vec<u8>>>, Receiver<()>);
+
 /// Keeps at most this much of the robot's stderr for `--robot-log`.
 const LOG_LIMIT: usize = 16 << 20;
 
@@ -49,7 +52,7 @@ pub struct Child {
     max_line: usize,
     /// Collects the robot's stderr when it goes to `--robot-log`: the bytes
     /// so far, and a signal when the pipe has closed.
-    log: Option<(Arc<Mutex<Vec<u8>>>, Receiver<()>)>,
+    log: Option<Log>,
     reaped: Option<ExitStatus>,
 }
 
@@ -307,8 +310,7 @@ impl Child {
         self.kill();
         let (kept, closed) = self.log.take()?;
         let _ = closed.recv_timeout(Duration::from_secs(1));
-        let bytes = kept.lock().ok().map(|mut k| std::mem::take(&mut *k));
-        bytes
+        kept.lock().ok().map(|mut k| std::mem::take(&mut *k))
     }
 }
 

@@ -370,6 +370,12 @@ fn act(oracle: &super::Oracle, robot: &mut Robot, action: Action) -> Result<Next
         ),
         Action::Defer { v, door } => note(robot, Event::Defer { e: half(v, door) }),
         Action::Recognise { v } => note(robot, Event::Recognise { v }),
+        Action::Note { text } => note(
+            robot,
+            Event::Note {
+                text: text.chars().take(crate::event::NOTE_MAX).collect(),
+            },
+        ),
         Action::Done { map } => {
             let map = map_of(&map).map_err(|why| {
                 Halt::Fault(format!(

@@ -154,5 +154,6 @@ fn narrate_in(event: &Event, before: &Observer, oracle: &str) -> String {
             super::count(before.map().n() as u64, "vertex", "vertices"),
             super::count(before.map().m() as u64, "edge", "edges")
         ),
+        Event::Note { text } => format!("note: {}", crate::text::echo(text)),
     }
 }

@@ -8,7 +8,9 @@
 //! `drop`, `pickup`, `refused:2`, `knot:5`, `knot:5@0`, `explore:3.1`,
 //! `test:1/4:2.0:1,0,3`, `reject:early@3` (or `end`, `nodoor`, `degree`), `place`, `take` (the marker), `confirm`,
 //! `visit:3`, `nonloop:4`, `loop:3.1=0.2`, `recognise:2`, `defer:3.1`, `done`. A half-edge
-//! is written `v.door`. A `go` tagged rewind (no string picked up) is `gw1`.
+//! is written `v.door`. A `go` tagged rewind (no string picked up) is `gw1`. A robot
+//! program's free-text note is `note:` and its UTF-8 bytes, each byte other than a
+//! letter, a digit or one of `-_.,!?'()` written `%XX` (so `note:two%20doors`).
 
 use crate::event::{Case, Event, Half, Intent};
 use std::fmt::Write;
@@ -70,6 +72,17 @@ pub fn write_token(out: &mut String, event: &Event) {
         Event::Recognise { v } => write!(out, "recognise:{v}"),
         Event::Defer { e } => write!(out, "defer:{}.{}", e.v, e.door),
         Event::Done => write!(out, "done"),
+        Event::Note { text } => {
+            out.push_str("note:");
+            for b in text.bytes() {
+                if b.is_ascii_alphanumeric() || b"-_.,!?'()".contains(&b) {
+                    out.push(b as char);
+                } else {
+                    let _ = write!(out, "%{b:02X}");
+                }
+            }
+            Ok(())
+        }
     };
 }
 
@@ -168,6 +181,33 @@ fn num(s: &str) -> Option<u32> {
     s.parse().ok()
 }
 
+/// A note's text from its `%XX` form; `None` for a malformed escape, a raw
+/// byte that should have been escaped, or bytes that are not UTF-8.
+fn unescape(s: &str) -> Option<String> {
+    let b = s.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] == b'%' {
+            let hex = std::str::from_utf8(b.get(i + 1..i + 3)?).ok()?;
+            if !hex.bytes().all(|c| c.is_ascii_hexdigit()) {
+                return None;
+            }
+            out.push(u8::from_str_radix(hex, 16).ok()?);
+            i += 3;
+        } else if b[i].is_ascii_alphanumeric() || b"-_.,!?'()".contains(&b[i]) {
+            out.push(b[i]);
+            i += 1;
+        } else {
+            return None;
+        }
+    }
+    if out.len() > 4 * crate::event::NOTE_MAX {
+        return None;
+    }
+    String::from_utf8(out).ok()
+}
+
 fn half(s: &str) -> Option<Half> {
     let (v, d) = s.split_once('.')?;
     Some(Half {
@@ -225,6 +265,7 @@ pub fn parse_token(tok: &str) -> Option<Event> {
         ("take", None) => Event::TakeMarker,
         ("confirm", None) => Event::Confirm,
         ("done", None) => Event::Done,
+        ("note", Some(r)) => Event::Note { text: unescape(r)? },
         ("refused", Some(d)) => Event::Refused { door: num(d)? },
         ("knot", Some(r)) => match r.split_once('@') {
             Some((id, d)) => Event::Knot {

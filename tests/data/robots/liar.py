@@ -12,6 +12,7 @@ r.tie()
 r.knot(0)
 r.loop(7, 7, 9, 9)          # no edge under exploration: set aside
 r.non_loop(99)
+r.note("a note: with spaces, 100% \"quotes\", ünïcode and a\nnewline")
 doors = []
 while True:
     r.explore(0, 1)          # explored again and again: set aside after the first
