@@ -178,3 +178,27 @@ fn a_fixed_oracle_is_in_place_before_the_greeting() {
     assert_eq!(hello["senses"]["carrying"], false);
     assert_eq!(hello["oracle"]["marker"], "fixed");
 }
+
+/// The perception boundary holds for robot programs as for the built-ins:
+/// the protocol code sees only the `Robot` (as `tests/architecture.rs`
+/// checks for `src/algo/`), and it never names the terminal.
+#[test]
+fn the_protocol_code_cannot_reach_ground_truth() {
+    let forbidden = ["crate::world", "World", "Body", "scenario", "ratatui", "crossterm"];
+    let mut hits = Vec::new();
+    for entry in std::fs::read_dir(root().join("src/remote")).unwrap() {
+        let path = entry.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        for (n, line) in text.lines().enumerate() {
+            if line.trim_start().starts_with("//") {
+                continue;
+            }
+            for word in forbidden {
+                if line.contains(word) {
+                    hits.push(format!("{}:{}: {}", path.display(), n + 1, line.trim()));
+                }
+            }
+        }
+    }
+    assert!(hits.is_empty(), "src/remote names ground truth:\n{}", hits.join("\n"));
+}
