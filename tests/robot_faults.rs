@@ -73,12 +73,7 @@ fn a_hang_is_a_fault_after_the_timeout() {
 
 #[test]
 fn a_flood_without_newlines_is_a_fault() {
-    expect(
-        "flood",
-        &["knots-door"],
-        3,
-        "a line longer than 64 MiB without a newline",
-    );
+    expect("flood", &["knots-door"], 3, "without a newline (a flood)");
 }
 
 #[test]

@@ -184,7 +184,14 @@ fn a_fixed_oracle_is_in_place_before_the_greeting() {
 /// checks for `src/algo/`), and it never names the terminal.
 #[test]
 fn the_protocol_code_cannot_reach_ground_truth() {
-    let forbidden = ["crate::world", "World", "Body", "scenario", "ratatui", "crossterm"];
+    let forbidden = [
+        "crate::world",
+        "World",
+        "Body",
+        "scenario",
+        "ratatui",
+        "crossterm",
+    ];
     let mut hits = Vec::new();
     for entry in std::fs::read_dir(root().join("src/remote")).unwrap() {
         let path = entry.unwrap().path();
@@ -200,5 +207,9 @@ fn the_protocol_code_cannot_reach_ground_truth() {
             }
         }
     }
-    assert!(hits.is_empty(), "src/remote names ground truth:\n{}", hits.join("\n"));
+    assert!(
+        hits.is_empty(),
+        "src/remote names ground truth:\n{}",
+        hits.join("\n")
+    );
 }

@@ -109,6 +109,9 @@ pub fn run(args: CompareArgs) -> CliResult {
     };
     need_terminal("clew compare")?;
     let scenario = clew::scenario::load(&args.scenario).map_err(Failure::input)?;
+    if let Some(r) = &remote {
+        r.fit_to(scenario.world.n(), scenario.world.m());
+    }
     let side = |choice: Choice| {
         let live = clew::run::spawn(
             std::sync::Arc::clone(&scenario.world),

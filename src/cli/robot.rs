@@ -232,7 +232,7 @@ fn check(args: CheckArgs) -> super::CliResult {
         robot_timeout: Some(args.robot_timeout.clone()),
         robot_log: None,
     };
-    let (choice, _) = robot
+    let (choice, remote) = robot
         .choice(args.length, Stderr::Inherit, false)?
         .expect("a command");
     // The built-in whose oracle the robot carries, as the baseline.
@@ -258,6 +258,7 @@ fn check(args: CheckArgs) -> super::CliResult {
     );
     for (k, (name, world)) in worlds.iter().enumerate() {
         let world = Arc::new(world.clone());
+        remote.fit_to(world.n(), world.m());
         let out = clew::run::run(
             &world,
             &choice,

@@ -64,6 +64,9 @@ pub fn run(args: RunArgs) -> CliResult {
             }
         };
     let scenario = clew::scenario::load(&args.scenario).map_err(Failure::input)?;
+    if let Some(r) = &remote {
+        r.fit_to(scenario.world.n(), scenario.world.m());
+    }
     // Before the run, so that an unusable path fails at once, not after it.
     for out in args.map_out.iter().chain(&args.trace_out) {
         check_writable(out, args.force)?;

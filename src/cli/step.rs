@@ -108,6 +108,7 @@ pub fn step(args: StepArgs) -> CliResult {
         args.robot
             .choice(args.length, clew::remote::Stderr::Null, false)?
     {
+        remote.fit_to(scenario.world.n(), scenario.world.m());
         let result = live(scenario, choice, args.max_crossings, &args.save);
         args.robot.write_log(&remote, false)?;
         return result;

@@ -114,9 +114,12 @@ pub fn verify(file: &Path, robot: Option<&str>, robot_timeout: Option<String>) -
             robot_timeout,
             robot_log: None,
         };
-        let (c, _) = args
+        let (c, remote) = args
             .choice(choice.params.length, clew::remote::Stderr::Inherit, false)?
             .expect("--robot given");
+        if let Ok(s) = f.trace.scenario() {
+            remote.fit_to(s.world.n(), s.world.m());
+        }
         choice = c;
     }
     if choice.program.is_some_and(|p| p.runner.is_none()) {

@@ -37,8 +37,18 @@ pub struct Options {
     /// Bounds the whole run, if set.
     pub total_timeout: Option<Duration>,
     pub stderr: Stderr,
-    /// The longest line the robot may send (a map is one line).
+    /// The longest line the robot may send (a map is one line); see
+    /// [`Remote::fit_to`]. Parsing a line takes memory a few times its size,
+    /// so this bounds what a flooding robot can cost.
     pub max_line: usize,
+}
+
+/// The line limit for a world of n vertices and m edges: room for its map
+/// (about 64 bytes per vertex and door end, and 8 MiB besides), at most 1 GiB.
+pub fn line_limit(n: usize, m: usize) -> usize {
+    (8usize << 20)
+        .saturating_add(n.saturating_add(2 * m).saturating_mul(64))
+        .min(1 << 30)
 }
 
 impl Default for Options {
@@ -47,7 +57,7 @@ impl Default for Options {
             answer_timeout: DEFAULT_ANSWER_TIMEOUT,
             total_timeout: None,
             stderr: Stderr::Inherit,
-            max_line: 64 << 20,
+            max_line: 8 << 20,
         }
     }
 }
@@ -57,6 +67,9 @@ pub struct Remote {
     command: String,
     oracle: Oracle,
     options: Options,
+    /// The line limit for the next run, when fitted to a world (0: the
+    /// options' own).
+    fitted: std::sync::atomic::AtomicUsize,
     /// The robot's stderr from the last run, when collected.
     log: Mutex<Option<Vec<u8>>>,
 }
@@ -68,6 +81,23 @@ impl Remote {
 
     pub fn command(&self) -> &str {
         &self.command
+    }
+
+    /// Fits the line limit to the world the next runs are on, of n vertices
+    /// and m edges (clew's side knows them; the robot is told nothing):
+    /// [`line_limit`].
+    pub fn fit_to(&self, n: usize, m: usize) {
+        let limit = line_limit(n, m).max(self.options.max_line);
+        self.fitted
+            .store(limit, std::sync::atomic::Ordering::Relaxed);
+    }
+
+    /// The line limit of the next run.
+    pub(crate) fn max_line(&self) -> usize {
+        match self.fitted.load(std::sync::atomic::Ordering::Relaxed) {
+            0 => self.options.max_line,
+            n => n,
+        }
     }
 
     /// The stderr the last run collected (`Stderr::Collect`), taken.
@@ -105,6 +135,7 @@ pub fn choice(
         command: command.to_string(),
         oracle: Oracle::of(&base),
         options,
+        fitted: std::sync::atomic::AtomicUsize::new(0),
         log: Mutex::new(None),
     });
     let program = Program {

@@ -23,7 +23,7 @@ enum Next {
 /// Runs the robot to its end; returns the result and the collected stderr.
 pub(super) fn run(remote: &Remote, robot: &mut Robot) -> (Result<Map, Halt>, Option<Vec<u8>>) {
     let o = &remote.options;
-    let mut child = match Child::spawn(&remote.command, o.stderr, o.max_line) {
+    let mut child = match Child::spawn(&remote.command, o.stderr, remote.max_line()) {
         Ok(c) => c,
         Err(e) => return (Err(Halt::Fault(e)), None),
     };
