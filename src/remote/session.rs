@@ -286,6 +286,11 @@ fn act(oracle: &super::Oracle, robot: &mut Robot, action: Action) -> Result<Next
         }
         Action::Tie { door } => {
             string(true)?;
+            if door.is_some() && oracle.string != StringKind::Epsilon {
+                return fault(
+                    "only an ε string is tied pointing at a door; tie a long string with no `door`",
+                );
+            }
             robot.tie(door)?;
             Ok(senses(robot))
         }
