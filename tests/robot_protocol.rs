@@ -213,3 +213,23 @@ fn the_protocol_code_cannot_reach_ground_truth() {
         hits.join("\n")
     );
 }
+
+#[test]
+fn a_walk_stops_at_the_first_sight_asked_for() {
+    let s = clew::scenario::load(&root().join("scenarios/cycle-4.ron")).unwrap();
+    let command = format!(
+        "cd {} && exec python3 tests/data/robots/walk_until.py",
+        root().display()
+    );
+    let (choice, _) =
+        clew::remote::choice(&command, "knots-door", None, None, Options::default()).unwrap();
+    let out = run(&s.world, &choice, None, &mut clew::body::NullSink);
+    // Round the 4-cycle and back to the knotted start: 4 crossings, not 10.
+    assert_eq!(out.costs.total(), 4);
+    assert_eq!(out.costs.explore, 4);
+    let halt = out.halt.unwrap().to_string();
+    assert!(
+        halt.contains("walked 4 stopped knot knots [{'id': 0, 'door': None}]"),
+        "{halt}"
+    );
+}
