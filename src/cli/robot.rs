@@ -292,8 +292,10 @@ fn check(args: CheckArgs) -> super::CliResult {
             (Some(Halt::Cannot(why)), _) => {
                 // A give-up is fine where the built-in cannot finish either,
                 // or with no oracle at all (Section III), until `mappable`.
-                let excused =
-                    !maps_all && (builtin.is_none() || base.as_ref().is_some_and(|b| !b.correct()));
+                // A world without edges is mapped by looking: never excused.
+                let excused = !maps_all
+                    && world.m() > 0
+                    && (builtin.is_none() || base.as_ref().is_some_and(|b| !b.correct()));
                 (
                     excused,
                     format!(
