@@ -217,6 +217,48 @@ impl Map {
         self.edges += 1;
     }
 
+    /// A map given whole, as a robot program hands it over: `doors[v][i]` is
+    /// where door i of vertex v leads (`None`: in U). The caller has checked
+    /// that every explored door leads to an existing door that leads back
+    /// (`crate::exchange::Exchange::validate`); vertex 0 is the start.
+    pub fn from_doors(doors: &[Vec<Option<Half>>]) -> Map {
+        let mut map = Map {
+            doors: Vec::new(),
+            first: vec![0],
+            first_open: Vec::new(),
+            with_open: Vec::new(),
+            slot: Vec::new(),
+            open: 0,
+            edges: 0,
+        };
+        for (v, vertex) in doors.iter().enumerate() {
+            let mut first_open = vertex.len();
+            for (i, d) in vertex.iter().enumerate() {
+                map.doors.push(match d {
+                    Some(h) => Door::To(*h),
+                    None => {
+                        map.open += 1;
+                        first_open = first_open.min(i);
+                        Door::Open
+                    }
+                });
+            }
+            map.first.push(map.doors.len() as u32);
+            map.first_open.push(first_open as u32);
+            map.slot.push(u32::MAX);
+            if first_open < vertex.len() {
+                map.join_open_list(v);
+            }
+        }
+        let ends = map
+            .doors
+            .iter()
+            .filter(|d| matches!(d, Door::To(_)))
+            .count();
+        map.edges = ends / 2;
+        map
+    }
+
     /// The doors of map vertex `v`, in increasing order.
     pub fn doors_of(&self, v: usize) -> &[Door] {
         &self.doors[self.first[v] as usize..self.first[v + 1] as usize]

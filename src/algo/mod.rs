@@ -227,22 +227,120 @@ pub const ALGORITHMS: &[Algorithm] = &[
     },
 ];
 
-/// An algorithm with its parameters checked.
+/// The oracle `--oracle none` gives a robot program: no string, no marker.
+/// Not in [`ALGORITHMS`]: no built-in algorithm runs without an oracle.
+pub static NO_ORACLE: Algorithm = Algorithm {
+    name: "none",
+    oracle: "no oracle: doors and degrees only",
+    section: "robot program",
+    bound: "none (Section III: some worlds cannot be mapped)",
+    bound_value: |_, _| 0,
+    takes_length: false,
+    pebble: false,
+    string: |_| StringLength::Epsilon,
+    run: |_, _| Err(Halt::Cannot("no algorithm runs without an oracle".into())),
+};
+
+/// An algorithm not compiled into clew: a robot program (`crate::remote`)
+/// driven through the same [`Robot`], so that runs, traces and the stepper
+/// treat it like the built-ins. A trait object, not a fn pointer, because it
+/// carries its command and timeouts.
+pub trait External: Send + Sync {
+    fn run(&self, robot: &mut Robot, params: Params) -> Result<Map, Halt>;
+}
+
+/// What makes a [`Choice`] a robot program rather than a built-in: its
+/// display name and, for a live run, the runner (`None` when replaying a
+/// recorded robot run, which needs no program).
+pub struct Program {
+    pub name: String,
+    pub runner: Option<std::sync::Arc<dyn External>>,
+}
+
+/// The program of every recorded robot run: nothing to run.
+static REPLAYED: Program = Program {
+    name: String::new(),
+    runner: None,
+};
+
+/// How a trace names a robot run: `robot/ORACLE` (with the oracle's length
+/// in the trace's `length`).
+pub const ROBOT_PREFIX: &str = "robot/";
+
+/// An algorithm with its parameters checked. For a robot program,
+/// `algorithm` is the algorithm whose oracle it carries (or [`NO_ORACLE`]).
+/// A program is `'static` so that a choice stays `Copy`, as all of clew
+/// passes it: [`Choice::robot`] leaks one small `Program` per robot
+/// program started (one per `--robot`), not per run.
 #[derive(Clone, Copy)]
 pub struct Choice {
     pub algorithm: &'static Algorithm,
     pub params: Params,
+    pub program: Option<&'static Program>,
 }
 
 impl std::fmt::Debug for Choice {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if let Some(p) = self.program {
+            write!(f, "robot `{}` ", p.name)?;
+        }
         write!(f, "{}{:?}", self.algorithm.name, self.params)
     }
 }
 
 impl Choice {
-    /// Looks the algorithm up and checks its length parameter.
+    /// A robot program carrying the oracle of algorithm `oracle` (or `none`),
+    /// its length checked as for that algorithm.
+    pub fn robot(oracle: &str, length: Option<u32>, program: Program) -> Result<Choice, String> {
+        let base = Choice::robot_base(oracle, length)?;
+        Ok(Choice {
+            program: Some(Box::leak(Box::new(program))),
+            ..base
+        })
+    }
+
+    /// The choice of a recorded robot run: its oracle, no program.
+    fn replayed(oracle: &str, length: Option<u32>) -> Result<Choice, String> {
+        let base = Choice::robot_base(oracle, length)?;
+        Ok(Choice {
+            program: Some(&REPLAYED),
+            ..base
+        })
+    }
+
+    fn robot_base(oracle: &str, length: Option<u32>) -> Result<Choice, String> {
+        if oracle == NO_ORACLE.name {
+            if length.is_some() {
+                return Err("`--oracle none` takes no string length; drop --length".into());
+            }
+            return Ok(Choice {
+                algorithm: &NO_ORACLE,
+                params: Params { length },
+                program: None,
+            });
+        }
+        Choice::new(oracle, length).map_err(|e| format!("--oracle: {e}, or `none`"))
+    }
+
+    /// Whether this is a robot program (live or replayed).
+    pub fn is_robot(&self) -> bool {
+        self.program.is_some()
+    }
+
+    /// The name a trace records: the algorithm's, or `robot/ORACLE`.
+    pub fn trace_name(&self) -> String {
+        match self.program {
+            Some(_) => format!("{ROBOT_PREFIX}{}", self.algorithm.name),
+            None => self.algorithm.name.to_string(),
+        }
+    }
+
+    /// Looks the algorithm up and checks its length parameter. `robot/ORACLE`
+    /// (a recorded robot run) gives a robot choice with no runner.
     pub fn new(name: &str, length: Option<u32>) -> Result<Choice, String> {
+        if let Some(oracle) = name.strip_prefix(ROBOT_PREFIX) {
+            return Choice::replayed(oracle, length);
+        }
         let algorithm = named(name).ok_or_else(|| {
             let names: Vec<_> = ALGORITHMS.iter().map(|a| a.name).collect();
             format!(
@@ -264,23 +362,35 @@ impl Choice {
             _ => Ok(Choice {
                 algorithm,
                 params: Params { length },
+                program: None,
             }),
         }
     }
 
+    /// The algorithm's name; `robot` for every robot program, so that views
+    /// keyed by name (pseudocode, narration) never show a built-in's lines.
     pub fn name(&self) -> &'static str {
-        self.algorithm.name
+        match self.program {
+            Some(_) => "robot",
+            None => self.algorithm.name,
+        }
     }
 
     pub fn string(&self) -> StringLength {
         (self.algorithm.string)(self.params)
     }
 
-    /// `name` or `name --length L`, as a user would type it.
+    /// `name` or `name --length L`, as a user would type it; a robot
+    /// program as `NAME --oracle O [--length L]`.
     pub fn label(&self) -> String {
-        match self.params.length {
-            Some(l) => format!("{} --length {l}", self.name()),
+        let base = match self.program {
+            Some(p) if p.name.is_empty() => format!("robot --oracle {}", self.algorithm.name),
+            Some(p) => format!("{} --oracle {}", p.name, self.algorithm.name),
             None => self.name().to_string(),
+        };
+        match self.params.length {
+            Some(l) => format!("{base} --length {l}"),
+            None => base,
         }
     }
 }

@@ -6,6 +6,7 @@ mod distinguish;
 mod experiment;
 mod export;
 pub mod out;
+mod robot;
 mod run;
 mod scenario;
 mod step;
@@ -27,6 +28,14 @@ impl Failure {
     pub fn input(message: impl std::fmt::Display) -> Failure {
         Failure {
             code: 2,
+            message: message.to_string(),
+        }
+    }
+
+    /// A robot program's fault (crash, hang, protocol or rule broken): exit 3.
+    pub fn fault(message: impl std::fmt::Display) -> Failure {
+        Failure {
+            code: robot::FAULT,
             message: message.to_string(),
         }
     }
@@ -87,13 +96,26 @@ pub enum Command {
     #[command(subcommand)]
     Trace(trace::TraceCmd),
     /// Rerun a trace and say whether it is identical; exit 1 if not, 2 for a bad file.
-    Verify { file: std::path::PathBuf },
+    /// A robot program's trace is checked against its scenario, and rerun with --robot CMD.
+    Verify {
+        file: std::path::PathBuf,
+        /// Rerun a robot program's trace with this program (its oracle and
+        /// length are the trace's).
+        #[arg(long, value_name = "CMD")]
+        robot: Option<String>,
+        /// Seconds to wait for each of the robot's answers (default 10).
+        #[arg(long, value_name = "SECS", requires = "robot")]
+        robot_timeout: Option<String>,
+    },
     /// Step through a live run in the terminal stepper.
     Step(step::StepArgs),
     /// Step through a saved trace in the terminal stepper (no rerun).
     Replay(step::ReplayArgs),
     /// Two live runs on one world, side by side, stepped together.
     Compare(compare::CompareArgs),
+    /// Robot programs (docs/robots.md): `clew robot check CMD` is a conformance run.
+    #[command(subcommand)]
+    Robot(robot::RobotCmd),
     /// Write a trace as SVG frames and/or an asciicast recording, for teaching.
     Export(export::ExportArgs),
 }
@@ -106,11 +128,16 @@ pub fn main(cli: Cli) -> CliResult {
         Some(Command::Experiment(args)) => experiment::run(args),
         Some(Command::Distinguish(args)) => distinguish::run(args),
         Some(Command::Trace(cmd)) => trace::run(cmd),
-        Some(Command::Verify { file }) => trace::verify(&file),
+        Some(Command::Verify {
+            file,
+            robot,
+            robot_timeout,
+        }) => trace::verify(&file, robot.as_deref(), robot_timeout),
         Some(Command::Step(args)) => step::step(args),
         Some(Command::Replay(args)) => step::replay(args),
         Some(Command::Export(args)) => export::run(args),
         Some(Command::Compare(args)) => compare::run(args),
+        Some(Command::Robot(cmd)) => robot::run(cmd),
         None => step::default(),
     }
 }

@@ -98,6 +98,26 @@ pub struct Config {
     /// or the merged slices (`shard`). Not part of the sweep.
     #[serde(skip)]
     pub rows: Rows,
+    /// A robot program (docs/robots.md) run as one more series of Figure
+    /// 4a and 4b, after every built-in run. Not recorded in shard files:
+    /// `--shard` refuses a robot.
+    #[serde(skip)]
+    pub robot: Option<RobotSeries>,
+}
+
+/// A robot program as an experiment series: its name in the CSV, the plot
+/// and the tables, and its choice (a program carrying an oracle).
+#[derive(Clone, Copy, Debug)]
+pub struct RobotSeries {
+    pub name: &'static str,
+    pub choice: crate::algo::Choice,
+}
+
+impl PartialEq for RobotSeries {
+    /// By name and oracle: two programs cannot be compared otherwise.
+    fn eq(&self, other: &RobotSeries) -> bool {
+        self.name == other.name && self.choice.label() == other.choice.label()
+    }
 }
 
 impl Config {
@@ -117,6 +137,7 @@ impl Config {
             algorithms: None,
             max_crossings: 200_000_000,
             rows: Rows::Run,
+            robot: None,
         }
     }
 
@@ -200,7 +221,16 @@ impl Config {
             self.seed.wrapping_add(self.graphs as u64 - 1),
             self.fixed_max_k,
             s = self.fig5_size,
-        )
+        ) + &self
+            .robot
+            .map(|r| {
+                format!(
+                    "; the robot program `{}` as a series ({})",
+                    r.name,
+                    r.choice.label()
+                )
+            })
+            .unwrap_or_default()
     }
 }
 

@@ -49,9 +49,22 @@ impl Sink for Compare<'_> {
     }
 }
 
-/// Reruns the trace and compares.
+/// Reruns the trace and compares. A robot program's trace needs its program:
+/// [`verify_as`].
 pub fn verify(trace: &Trace) -> Result<Verdict, TraceError> {
     let choice = trace.choice()?;
+    verify_as(trace, &choice)
+}
+
+/// Reruns the trace with `choice` (the recorded one, or a robot program
+/// carrying the recorded oracle) and compares.
+pub fn verify_as(trace: &Trace, choice: &crate::algo::Choice) -> Result<Verdict, TraceError> {
+    if choice.program.is_some_and(|p| p.runner.is_none()) {
+        return Err(TraceError::memory(
+            "a robot program's trace is rerun with its program: give --robot CMD (without it, the trace is only checked against its scenario)",
+        )
+        .about("algorithm"));
+    }
     let scenario = trace.scenario()?;
     let mut compare = Compare {
         recorded: &trace.events,
@@ -59,7 +72,7 @@ pub fn verify(trace: &Trace) -> Result<Verdict, TraceError> {
         next: 0,
         diverged: None,
     };
-    let outcome = run(&scenario.world, &choice, trace.max_crossings, &mut compare);
+    let outcome = run(&scenario.world, choice, trace.max_crossings, &mut compare);
     let step = compare.next;
     if compare.diverged.is_some() || step < trace.events.len() {
         return Ok(Verdict::Diverged {
@@ -98,7 +111,13 @@ impl Report {
 
 /// [`verify`], plus the replay engine's check of every recorded event.
 pub fn check(trace: &Trace) -> Result<Report, TraceError> {
-    let verdict = verify(trace)?;
+    let choice = trace.choice()?;
+    check_as(trace, &choice)
+}
+
+/// [`verify_as`], plus the replay engine's check of every recorded event.
+pub fn check_as(trace: &Trace, choice: &crate::algo::Choice) -> Result<Report, TraceError> {
+    let verdict = verify_as(trace, choice)?;
     let crossings_before = match &verdict {
         Verdict::Diverged { step, .. } => Some(trace.crossings_before(*step as usize)),
         _ => None,
