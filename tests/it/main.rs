@@ -58,3 +58,4 @@ mod tui_senses;
 mod tui_sizes;
 mod tui_tmux;
 mod tui_world;
+mod untruths;

@@ -1,0 +1,82 @@
+//! The small untruths of issue 16, each held by a test: what the help, the
+//! messages and the files say is what the binary does.
+
+use std::process::Command;
+
+const BIN: &str = env!("CARGO_BIN_EXE_clew");
+
+fn clew(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(BIN)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn length_help_names_every_algorithm_that_takes_a_length() {
+    for cmd in ["run", "step"] {
+        let (_, help, _) = clew(&[cmd, "--help"]);
+        for a in clew::algo::ALGORITHMS.iter().filter(|a| a.takes_length) {
+            assert!(
+                help.contains(a.name),
+                "`clew {cmd} --help` omits {}",
+                a.name
+            );
+        }
+    }
+}
+
+#[test]
+fn figure_4_takes_its_pebble_series_by_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let (code, _, err) = clew(&[
+        "experiment",
+        "fig4a",
+        "--quick",
+        "--algorithms",
+        "marker,knots-door",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let csv = std::fs::read_to_string(out.join("fig4a.csv")).unwrap();
+    let algorithms: std::collections::BTreeSet<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(5).unwrap())
+        .collect();
+    assert_eq!(algorithms, ["knots-door", "marker"].into_iter().collect());
+    let (code, _, err) = clew(&["experiment", "fig4a", "--algorithms", "bfs"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("marker, fixed-marker"), "{err}");
+}
+
+#[test]
+fn ranges_are_said_one_way() {
+    let (code, _, err) = clew(&["distinguish", "cycle:4", "cycle:4", "--from", "5"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("use 0 to 3"), "{err}");
+    assert!(!err.contains("0.."), "{err}");
+}
+
+#[test]
+fn a_misspelt_command_gets_a_suggestion() {
+    for (typed, want) in [("rnu", "'run'"), ("stpe", "'step'"), ("verfiy", "'verify'")] {
+        let (code, _, err) = clew(&[typed]);
+        assert_eq!(code, 2);
+        assert!(
+            err.contains(&format!("a similar subcommand exists: {want}")),
+            "{typed}: {err}"
+        );
+    }
+    let (code, _, err) = clew(&["scenario", "chekc"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("'check'"), "{err}");
+}
