@@ -35,12 +35,15 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         value: costs.total(),
         style: style::bold(),
     }];
-    // The bound sits beside the total when there are two columns.
-    let bound = Item {
+    // The bound sits beside the total when there are two columns. A robot
+    // program has none of its own: the bound of the built-in whose oracle it
+    // carries would read as a promise the program never made.
+    let robot = app.run.choice.is_robot();
+    let bound = (!robot).then(|| Item {
         label: "bound ≈",
         value: (algo.bound_value)(n, m),
         style: style::dim(),
-    };
+    });
     let intents = Intent::ALL.iter().map(|&i| Item {
         label: i.name(),
         value: costs.get(i),
@@ -51,12 +54,13 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let label_w = 1 + Intent::ALL
         .iter()
         .map(|i| i.name().chars().count())
-        .chain([bound.label.chars().count(), 5])
+        .chain(bound.iter().map(|b| b.label.chars().count()))
+        .chain([5])
         .max()
         .unwrap_or(8);
     let value_w = items
         .iter()
-        .chain(std::iter::once(&bound))
+        .chain(bound.iter())
         .map(|i| i.value.to_string().len())
         .chain(Intent::ALL.iter().map(|&i| costs.get(i).to_string().len()))
         .max()
@@ -68,7 +72,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let mut lines: Vec<Line> = Vec::new();
     // One column reads best; two only when the rows are too few for one.
     if rows < 7 && width >= 2 * column + gap {
-        items.push(bound);
+        items.extend(bound);
         items.extend(intents);
         for pair in items.chunks(2) {
             let mut spans = Vec::new();
@@ -82,7 +86,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         }
     } else {
         items.extend(intents);
-        items.push(bound);
+        items.extend(bound);
         for item in &items {
             let tight = format!("{} {}", item.label, item.value);
             if width >= column {
@@ -100,13 +104,21 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             }
         }
     }
-    let formula = format!("bound {} at n={n} m={m}", algo.bound);
+    let formula = if robot {
+        format!("a robot program · n={n} m={m}")
+    } else {
+        format!("bound {} at n={n} m={m}", algo.bound)
+    };
     let mut block = super::panel_fit(&["Costs · crossings", "Costs"], area.width);
     let pieces = super::wrap(&formula, width.max(1));
     if rows >= lines.len() + pieces.len() {
         lines.extend(pieces.into_iter().map(|p| Line::styled(p, style::dim())));
     } else {
-        let short = format!(" {} · n={n} m={m} ", algo.bound);
+        let short = if robot {
+            format!(" robot · n={n} m={m} ")
+        } else {
+            format!(" {} · n={n} m={m} ", algo.bound)
+        };
         if short.chars().count() + 2 <= usize::from(area.width) {
             block = block.title_bottom(Line::styled(short, style::dim()));
         }
