@@ -24,7 +24,9 @@ pub struct RobotArgs {
     /// bounds the whole run too.
     #[arg(long, value_name = "SECS[,TOTAL]", requires = "robot")]
     pub robot_timeout: Option<String>,
-    /// Save the robot's stderr to FILE instead of passing it through.
+    /// Save the robot's stderr to FILE instead of passing it through (in
+    /// `step` and `compare`, whose screen owns the terminal, it is
+    /// discarded unless this is given).
     #[arg(long, value_name = "FILE", requires = "robot")]
     pub robot_log: Option<PathBuf>,
 }
@@ -161,7 +163,9 @@ fn worlds(dir: Option<&Path>) -> Result<Worlds, Failure> {
                 dir.display()
             )));
         }
-        Err(_) => {}
+        Err(_) => eprintln!(
+            "clew: note: no ./scenarios here, so the shipped scenarios are not checked; run from clew's directory or give --scenarios DIR"
+        ),
     }
     let built = |r: Result<World, world::BuildError>| r.map_err(|e| Failure::failed(e.to_string()));
     for n in [3, 5, 8] {
