@@ -174,11 +174,57 @@ const BUDGET: u64 = 1_000_000_000;
 /// 100 bytes per state).
 pub const MAX_STATES: usize = 2_000_000;
 
+/// What a robot senses besides the degree that stays where it was put:
+/// a pebble on a vertex (`fixed-marker`: it marks a room, not a door) or an
+/// ε string tied at a vertex pointing at one of its ports (`fixed-epsilon`:
+/// the robot senses the relative door it points at).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mark {
+    Vertex(usize),
+    Door { vertex: usize, port: usize },
+}
+
+impl Mark {
+    /// The mark a fixed oracle leaves at a world's start: the pebble on the
+    /// start vertex, or the string pointing at the start reference.
+    pub fn at_start(world: &World, door: bool) -> Mark {
+        if door {
+            Mark::Door {
+                vertex: world.start(),
+                port: world.start_port(),
+            }
+        } else {
+            Mark::Vertex(world.start())
+        }
+    }
+}
+
+/// What the robot senses in one state: the degree, and the mark if it
+/// stands on it (for a string, the relative door it points at).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Sensed {
+    pub degree: usize,
+    /// `None`: no mark here; `Some(None)`: the pebble; `Some(Some(i))`: the
+    /// string, pointing at relative door i.
+    pub mark: Option<Option<usize>>,
+}
+
+impl std::fmt::Display for Sensed {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "degree {}", self.degree)?;
+        match self.mark {
+            None => write!(f, ", no mark"),
+            Some(None) => write!(f, ", the marker"),
+            Some(Some(i)) => write!(f, ", the string pointing at door {i}"),
+        }
+    }
+}
+
 /// The stable partition of the states of two worlds, with its history.
 pub struct Refinement<'w> {
     worlds: [&'w World; 2],
-    /// A vertex per world that the robot senses as marked.
-    marks: [Option<usize>; 2],
+    /// What each world carries that the robot senses besides degrees.
+    marks: [Option<Mark>; 2],
     /// First state of each vertex, per world; a vertex of degree 0 has one
     /// state, otherwise one per entry port.
     first: [Vec<u32>; 2],
@@ -200,15 +246,14 @@ impl<'w> Refinement<'w> {
         Refinement::marked(a, b, [None, None])
     }
 
-    /// As [`Refinement::new`], for a robot that also senses whether it
-    /// stands on the marked vertex of each world. Only
-    /// [`Refinement::equivalent`] reads the mark (a [`Verdict`]'s walk
-    /// speaks of degrees alone), so this stays private to
-    /// [`start_doors_alike`].
-    fn marked(
+    /// As [`Refinement::new`], for a robot that also senses a fixed mark
+    /// in each world ([`Mark`]). [`Refinement::verdict`] speaks of degrees
+    /// alone; with marks, read [`Refinement::walk`] and
+    /// [`Refinement::sensed`].
+    pub fn marked(
         a: &'w World,
         b: &'w World,
-        marks: [Option<usize>; 2],
+        marks: [Option<Mark>; 2],
     ) -> Result<Refinement<'w>, StartError> {
         let worlds = [a, b];
         let states: usize = worlds
@@ -250,6 +295,31 @@ impl<'w> Refinement<'w> {
     fn degree(&self, s: usize) -> usize {
         let (w, v, _) = self.states[s];
         self.worlds[w as usize].degree(v as usize)
+    }
+
+    /// What the robot senses in state `s`.
+    pub fn sensed(&self, s: usize) -> Sensed {
+        let (w, v, p) = self.states[s];
+        let degree = self.degree(s);
+        let mark = match self.marks[w as usize] {
+            Some(Mark::Vertex(x)) if x == v as usize => Some(None),
+            Some(Mark::Door { vertex, port }) if vertex == v as usize => {
+                Some(Some((port + degree - p as usize) % degree.max(1)))
+            }
+            _ => None,
+        };
+        Sensed { degree, mark }
+    }
+
+    /// The stable class of state `s` (ids dense in `0..classes()`).
+    pub fn class_of(&self, s: usize) -> u32 {
+        self.class[s]
+    }
+
+    /// The state of port `port` of `vertex` in world 0 (A) or 1 (B), for
+    /// callers that have checked both.
+    pub fn state_at(&self, world: usize, vertex: usize, port: usize) -> usize {
+        self.first[world][vertex] as usize + port
     }
 
     /// The state relative door `door` of state `s` leads to.
@@ -304,13 +374,11 @@ impl<'w> Refinement<'w> {
     fn refine(&mut self) -> Result<(), StartError> {
         let count = self.states.len();
         // Round 0: by degree (and mark), ids in order of first appearance.
-        let mut by_degree: HashMap<(usize, bool), u32> = HashMap::new();
+        let mut by_degree: HashMap<Sensed, u32> = HashMap::new();
         let mut class = Vec::with_capacity(count);
         for s in 0..count {
             let next = by_degree.len() as u32;
-            let (w, v, _) = self.states[s];
-            let marked = self.marks[w as usize] == Some(v as usize);
-            let key = (self.degree(s), marked);
+            let key = self.sensed(s);
             class.push(*by_degree.entry(key).or_insert(next));
         }
         self.initial = class.clone();
@@ -442,6 +510,20 @@ impl<'w> Refinement<'w> {
                 degrees,
             };
         }
+        let (walk, sensed, s, t) = self.separate(s, t);
+        Verdict::Distinguished {
+            walk,
+            sensed: sensed.iter().map(|x| x.degree).collect(),
+            degree_a: self.degree(s),
+            degree_b: self.degree(t),
+        }
+    }
+
+    /// For states in different classes: the shortest walk of relative
+    /// doors after which the robot senses something different, what it
+    /// sensed on the way (the same in both, at the start and after each
+    /// step but the last), and the two states it ends in.
+    fn separate(&self, s: usize, t: usize) -> (Vec<usize>, Vec<Sensed>, usize, usize) {
         // The first round that separates them is the length of the shortest
         // distinguishing walk; follow a separating door down to round 0.
         let mut round = (0..=self.rounds)
@@ -457,18 +539,24 @@ impl<'w> Refinement<'w> {
                         != self.class_at(self.successor(t, i), round - 1)
                 })
                 .expect("a pair separated in round r has a door separating in round r - 1");
-            sensed.push(self.degree(s));
+            sensed.push(self.sensed(s));
             walk.push(door);
             s = self.successor(s, door);
             t = self.successor(t, door);
             round -= 1;
         }
-        Verdict::Distinguished {
-            walk,
-            sensed,
-            degree_a: self.degree(s),
-            degree_b: self.degree(t),
+        (walk, sensed, s, t)
+    }
+
+    /// With marks: `None` when states `s` and `t` are alike, else the
+    /// shortest separating walk, what was sensed on the way, and what is
+    /// sensed at its end in A and in B.
+    pub fn walk(&self, s: usize, t: usize) -> Option<(Vec<usize>, Vec<Sensed>, Sensed, Sensed)> {
+        if self.equivalent(s, t) {
+            return None;
         }
+        let (walk, sensed, s, t) = self.separate(s, t);
+        Some((walk, sensed, self.sensed(s), self.sensed(t)))
     }
 }
 
@@ -490,7 +578,7 @@ pub fn start_doors_alike(world: &World) -> Result<usize, StartError> {
     // The refinement compares two worlds; the second, one bare vertex,
     // costs one state.
     let bare = World::from_ports(vec![vec![]], 0, 0).expect("one vertex is a world");
-    let r = Refinement::marked(world, &bare, [Some(world.start()), None])?;
+    let r = Refinement::marked(world, &bare, [Some(Mark::Vertex(world.start())), None])?;
     let own = r.state(0, Start::of(world))?;
     let vertex = world.start();
     let ports = world.degree(vertex).max(1);

@@ -13,6 +13,7 @@ pub mod experiment;
 pub mod export;
 pub mod fsio;
 pub mod iso;
+pub mod mappable;
 pub mod layout;
 pub mod replay;
 pub mod ron_text;

@@ -35,7 +35,7 @@ pub struct DistinguishArgs {
     any_port: bool,
 }
 
-fn load(arg: &str) -> Result<(String, World), Failure> {
+pub(super) fn load(arg: &str) -> Result<(String, World), Failure> {
     if !Path::new(arg).exists() {
         if let Some(n) = arg.strip_prefix("cycle:") {
             let n: usize = n.parse().map_err(|_| {

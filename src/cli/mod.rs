@@ -5,6 +5,7 @@ mod compare;
 mod distinguish;
 mod experiment;
 mod export;
+mod mappable;
 pub mod out;
 mod run;
 mod scenario;
@@ -82,6 +83,9 @@ pub enum Command {
     /// Could a robot with no oracle ever tell world A from world B? (Section III)
     #[command(long_about = distinguish::LONG_ABOUT)]
     Distinguish(distinguish::DistinguishArgs),
+    /// Can any robot with this oracle map the world? yes, no (with a twin), or unknown.
+    #[command(long_about = mappable::LONG_ABOUT)]
+    Mappable(mappable::MappableArgs),
     /// Inspect trace files (recorded runs).
     #[command(subcommand)]
     Trace(trace::TraceCmd),
@@ -104,6 +108,7 @@ pub fn main(cli: Cli) -> CliResult {
         Some(Command::Algos) => algos::run(),
         Some(Command::Experiment(args)) => experiment::run(args),
         Some(Command::Distinguish(args)) => distinguish::run(args),
+        Some(Command::Mappable(args)) => mappable::run(args),
         Some(Command::Trace(cmd)) => trace::run(cmd),
         Some(Command::Verify { file }) => trace::verify(&file),
         Some(Command::Step(args)) => step::step(args),
