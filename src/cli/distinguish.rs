@@ -17,7 +17,12 @@ A world is a scenario file (.ron) or a shorthand: cycle:N (the cycle C_N) or lat
 R × C lattice). The start is the scenario's start vertex and hidden start reference port \
 (vertex 0, port 0 for the shorthands); --from changes it. Without an oracle the robot never learns \
 which door its start reference is, so --any-port compares every start door of A with every start \
-door of B.";
+door of B.\n\n--oracle NAME gives the robot the oracle of a built-in algorithm (or `none`, the default): a \
+fixed marker or a fixed ε string is sensed as a mark on the start (refinement on the same states); \
+a movable marker adds where the marker is to the state (refinement on (vertex, entry port, marker) \
+states, the witness a walk of doors, puts and takes); for the strings that can be carried \
+(movable-epsilon, knots, circumference, bounded) the oracle's algorithm maps every world, so the \
+worlds differ iff they are not isomorphic, and its run is the witness.";
 
 #[derive(Args, Debug)]
 pub struct DistinguishArgs {
@@ -33,6 +38,13 @@ pub struct DistinguishArgs {
     /// Compare every start door at A's start vertex with every start door at B's.
     #[arg(long)]
     any_port: bool,
+    /// The robot's oracle: a built-in algorithm's name (the oracle it
+    /// carries) or `none` (the default).
+    #[arg(long, value_name = "NAME", default_value = "none")]
+    oracle: String,
+    /// The string length, for `--oracle bounded` (default 1).
+    #[arg(long, value_name = "L")]
+    length: Option<u32>,
 }
 
 pub(super) fn load(arg: &str) -> Result<(String, World), Failure> {
@@ -97,23 +109,31 @@ pub fn run(args: DistinguishArgs) -> CliResult {
             ));
         }
     };
+    let oracle = clew::mappable::oracle(&args.oracle)
+        .map_err(|e| Failure::input(format!("--oracle: {e}")))?;
+    if args.length.is_some() && oracle != clew::mappable::Oracle::Bounded {
+        return Err(Failure::input(
+            "--length is for --oracle bounded (or bounded+, bounded-unknown) only",
+        ));
+    }
+    if args.length == Some(0) {
+        return Err(Failure::input("--length 0 is not a string; give L >= 1"));
+    }
+    if oracle != clew::mappable::Oracle::Nothing {
+        if args.any_port {
+            return Err(Failure::input("--any-port is for --oracle none only"));
+        }
+        let told = clew::mappable::tell::tell(&a, sa, &b, sb, oracle, args.length)
+            .map_err(Failure::input)?;
+        print_worlds((&name_a, &a, sa), (&name_b, &b, sb));
+        println!("oracle: {} ({})", args.oracle, oracle.describe());
+        println!("{}", told.explain);
+        return Ok(());
+    }
     let r = Refinement::new(&a, &b).map_err(Failure::input)?;
     let s = r.state(0, sa).map_err(Failure::input)?;
     let t = r.state(1, sb).map_err(Failure::input)?;
-    println!(
-        "A: {name_a}, n={} m={}, start vertex {} port {}",
-        a.n(),
-        a.m(),
-        sa.vertex,
-        sa.port
-    );
-    println!(
-        "B: {name_b}, n={} m={}, start vertex {} port {}",
-        b.n(),
-        b.m(),
-        sb.vertex,
-        sb.port
-    );
+    print_worlds((&name_a, &a, sa), (&name_b, &b, sb));
     println!("{}", r.verdict(s, t).explain());
     if args.any_port {
         let ports = |w: &World, v: usize| w.degree(v).max(1);
@@ -163,4 +183,16 @@ pub fn run(args: DistinguishArgs) -> CliResult {
         );
     }
     Ok(())
+}
+
+fn print_worlds(a: (&str, &World, Start), b: (&str, &World, Start)) {
+    for (label, (name, w, s)) in [("A", a), ("B", b)] {
+        println!(
+            "{label}: {name}, n={} m={}, start vertex {} port {}",
+            w.n(),
+            w.m(),
+            s.vertex,
+            s.port
+        );
+    }
 }

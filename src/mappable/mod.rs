@@ -25,6 +25,7 @@ mod oracle;
 pub mod pebble;
 pub mod quotient;
 pub mod rejoin;
+pub mod tell;
 pub mod twin;
 
 pub use oracle::{Oracle, oracle};
