@@ -40,7 +40,7 @@
 
 use super::fixed_epsilon::{hypotheses, retrace_from, test_path};
 use super::frame::{Doors, Measured, Memory};
-use super::nav::{Arrival, greedy_thorough};
+use super::nav::{Arrival, greedy_thorough_from};
 use super::search::Search;
 use super::{Door, Map, Params, Pose};
 use crate::body::{Halt, Robot};
@@ -50,11 +50,24 @@ use std::collections::HashMap;
 pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
     let map = Map::new(robot.degree());
     robot.place_marker()?;
+    go_on(robot, map, Pose::start())
+}
+
+/// Puts the marker down at v0, where the robot stands (as `pose` says),
+/// and goes on from S as this robot does: where `marker` hands over.
+pub(super) fn go_on_placed(robot: &mut Robot, map: Map, pose: Pose) -> Result<Map, Halt> {
+    robot.place_marker()?;
+    go_on(robot, map, pose)
+}
+
+/// GREEDY with this robot's validation from S and a pose the robot knows,
+/// the marker lying at v0.
+fn go_on(robot: &mut Robot, map: Map, pose: Pose) -> Result<Map, Halt> {
     let mut search = Search::new();
     let mut measured = Measured::default();
     // A hypothesis refuted for e stays refuted when e is tried again.
     let mut refuted: HashMap<Half, Vec<Half>> = HashMap::new();
-    greedy_thorough(robot, map, |robot, map, e, thorough| {
+    greedy_thorough_from(robot, map, pose, |robot, map, e, thorough| {
         let measured = thorough.then_some(&mut measured);
         let refuted = refuted.entry(e).or_default();
         validate(robot, map, &mut search, (e, refuted), measured)

@@ -41,7 +41,7 @@
 
 use super::frame::{Doors, Memory};
 use super::movable_epsilon::{non_loop, tour};
-use super::nav::{Arrival, greedy};
+use super::nav::{Arrival, Explored, greedy_or_stuck};
 use super::search::Search;
 use super::{Map, Params, Pose};
 use crate::body::{Halt, Robot};
@@ -50,8 +50,23 @@ use crate::event::{Event, Half, Intent};
 pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
     let map = Map::new(robot.degree());
     let mut search = Search::new();
-    greedy(robot, map, |robot, map, e| {
+    let explored = greedy_or_stuck(robot, map, |robot, map, e| {
         validate(robot, map, &mut search, e)
+    })?;
+    let (map, mut pose) = match explored {
+        Explored::Done(map) => return Ok(map),
+        Explored::Stuck { map, pose } => (map, pose),
+    };
+    // Stuck, the marker in hand: a movable marker can do what a fixed one
+    // does. Carry it to v0 through S, put it down, and go on from S as
+    // `fixed-marker` does, with its deeper questions (probes into U from
+    // v0); it stops only where that robot stops too.
+    search.go_to(robot, &map, &mut pose, 0, Intent::Travel)?;
+    super::fixed_marker::go_on_placed(robot, map, pose).map_err(|h| match h {
+        Halt::Cannot(why) => Halt::Cannot(format!(
+            "{why} (tried as a movable marker, then with the marker left at the start)"
+        )),
+        other => other,
     })
 }
 

@@ -105,27 +105,72 @@ pub(super) fn greedy<A: Into<Arrival>>(
     explore(robot, map, false, |robot, map, e, _| arrive(robot, map, e))
 }
 
-/// GREEDY for a robot that can try harder: once every edge of U is
-/// deferred with S unchanged, each is tried again `thorough`ly (the robot
-/// may spend more to tell); only if every one is deferred again does the
-/// run stop with `Halt::Cannot`.
-pub(super) fn greedy_thorough<A: Into<Arrival>>(
+/// How GREEDY ended.
+pub(super) enum Explored {
+    /// U is empty: the map.
+    Done(Map),
+    /// Every edge of U was deferred with S unchanged (in the thorough pass
+    /// too, for a robot that has one): S so far and where the robot stands.
+    Stuck { map: Map, pose: Pose },
+}
+
+/// The words of a stop where nothing more can be learnt.
+pub(super) fn stuck(map: &Map) -> Halt {
+    Halt::Cannot(format!(
+        "every door left in U ({}) was put back: from what the robot can sense, it cannot tell where any of them leads",
+        map.u_len()
+    ))
+}
+
+/// [`greedy`], handing back S and the pose where it would stop with
+/// `Halt::Cannot`, so that the robot can try another way.
+pub(super) fn greedy_or_stuck<A: Into<Arrival>>(
     robot: &mut Robot,
     map: Map,
+    mut arrive: impl FnMut(&mut Robot, &mut Map, Half) -> Result<A, Halt>,
+) -> Result<Explored, Halt> {
+    explore_from(robot, map, Pose::start(), false, |robot, map, e, _| {
+        arrive(robot, map, e)
+    })
+}
+
+/// GREEDY for a robot that can try harder, going on from S and a pose the
+/// robot knows: once every edge of U is deferred with S unchanged, each is
+/// tried again `thorough`ly (the robot may spend more to tell); only if
+/// every one is deferred again does the run stop with `Halt::Cannot`.
+pub(super) fn greedy_thorough_from<A: Into<Arrival>>(
+    robot: &mut Robot,
+    map: Map,
+    pose: Pose,
     arrive: impl FnMut(&mut Robot, &mut Map, Half, bool) -> Result<A, Halt>,
 ) -> Result<Map, Halt> {
-    explore(robot, map, true, arrive)
+    match explore_from(robot, map, pose, true, arrive)? {
+        Explored::Done(map) => Ok(map),
+        Explored::Stuck { map, .. } => Err(stuck(&map)),
+    }
 }
 
 /// The loop of GREEDY; a `second` thorough pass only for a robot that can
 /// do more when asked to.
 fn explore<A: Into<Arrival>>(
     robot: &mut Robot,
+    map: Map,
+    second: bool,
+    arrive: impl FnMut(&mut Robot, &mut Map, Half, bool) -> Result<A, Halt>,
+) -> Result<Map, Halt> {
+    match explore_from(robot, map, Pose::start(), second, arrive)? {
+        Explored::Done(map) => Ok(map),
+        Explored::Stuck { map, .. } => Err(stuck(&map)),
+    }
+}
+
+fn explore_from<A: Into<Arrival>>(
+    robot: &mut Robot,
     mut map: Map,
+    mut pose: Pose,
     second: bool,
     mut arrive: impl FnMut(&mut Robot, &mut Map, Half, bool) -> Result<A, Halt>,
-) -> Result<Map, Halt> {
-    let mut pose = Pose::start();
+) -> Result<Explored, Halt> {
     let mut search = Search::new();
     let (mut deferred, mut thorough) = (Vec::new(), false);
     loop {
@@ -134,10 +179,7 @@ fn explore<A: Into<Arrival>>(
                 break;
             }
             if thorough || !second {
-                return Err(Halt::Cannot(format!(
-                    "every door left in U ({}) was put back: from what the robot can sense, it cannot tell where any of them leads",
-                    map.u_len()
-                )));
+                return Ok(Explored::Stuck { map, pose });
             }
             thorough = true;
             deferred.clear();
@@ -161,5 +203,5 @@ fn explore<A: Into<Arrival>>(
         }
     }
     robot.note(Event::Done)?;
-    Ok(map)
+    Ok(Explored::Done(map))
 }
