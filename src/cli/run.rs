@@ -40,6 +40,10 @@ pub struct RunArgs {
     /// Stop the run after this many crossings.
     #[arg(long, value_name = "N")]
     pub max_crossings: Option<u64>,
+    /// Where a pebble robot stops and `clew mappable` finds a twin, write
+    /// the twin there as a scenario.
+    #[arg(long, value_name = "TWIN.ron")]
+    pub twin_out: Option<PathBuf>,
 }
 
 /// Above this many crossings by the bound's expression, a run without
@@ -50,7 +54,7 @@ pub fn run(args: RunArgs) -> CliResult {
     let choice = Choice::new(&args.algo, args.length).map_err(Failure::input)?;
     let scenario = clew::scenario::load(&args.scenario).map_err(Failure::input)?;
     // Before the run, so that an unusable path fails at once, not after it.
-    for out in args.map_out.iter().chain(&args.trace_out) {
+    for out in args.map_out.iter().chain(&args.trace_out).chain(&args.twin_out) {
         check_writable(out, args.force)?;
     }
     let (n, m) = (scenario.world.n() as u64, scenario.world.m() as u64);
@@ -91,29 +95,66 @@ pub fn run(args: RunArgs) -> CliResult {
     if args.map_out.is_some() && outcome.map.is_none() {
         eprintln!("clew: no map to write: --map-out left untouched");
     }
-    verdict(&outcome, &why_not(&choice, &scenario.world, &outcome))
+    let (why, twin) = why_not(&scenario.spec.name, &choice, &scenario.world, &outcome);
+    match (&args.twin_out, twin) {
+        (Some(out), Some(text)) => {
+            write_atomic(out, &text, args.force)?;
+            eprintln!("clew: wrote the twin to {}", clew::text::path(out));
+        }
+        (Some(_), None) => eprintln!("clew: no twin to write: --twin-out left untouched"),
+        _ => {}
+    }
+    verdict(&outcome, &why)
 }
 
-/// Where a pebble robot gives up on a world whose start looks the same from
-/// several doors, the reason in the world's terms (the observer may say
-/// what the robot cannot know).
-fn why_not(choice: &Choice, world: &clew::world::World, outcome: &Outcome) -> String {
+/// Where a pebble robot gives up, the reason in the world's terms (the
+/// observer may say what the robot cannot know): `clew mappable`'s verdict
+/// for the robot's oracle, and the twin as scenario text when there is one.
+fn why_not(
+    name: &str,
+    choice: &Choice,
+    world: &clew::world::World,
+    outcome: &Outcome,
+) -> (String, Option<String>) {
+    use clew::mappable::{self, Verdict};
     if !(choice.algorithm.pebble && matches!(outcome.halt, Some(Halt::Cannot(_)))) {
-        return String::new();
+        return (String::new(), None);
     }
-    match clew::distinguish::start_doors_alike(world) {
-        Ok(alike) if alike > 1 => format!(
-            " (the start looks the same from {alike} of its {} doors to every walk, and a marker \
-             marks a room, not a door; {}'s string points at one)",
-            world.degree(world.start()),
-            if choice.name() == "marker" {
-                "movable-epsilon"
+    let Ok(oracle) = mappable::oracle(choice.name()) else {
+        return (String::new(), None);
+    };
+    let answer = match mappable::decide(world, oracle, mappable::Limits::default()) {
+        Ok(answer) => answer,
+        Err(e) => return (format!(" (`clew mappable` cannot decide this world: {e})"), None),
+    };
+    let twin = mappable::twin_scenario(name, choice.name(), &answer);
+    let why = match answer.verdict {
+        Verdict::No => match &answer.twin {
+            Some(t) => format!(
+                "; and no robot with this oracle can map this world: it has a twin ({} rooms, {} \
+                 edges) that every walk senses alike (`clew mappable --oracle {}` says why; \
+                 --twin-out FILE writes it)",
+                t.n(),
+                t.m(),
+                choice.name()
+            ),
+            None => format!("; `clew mappable` says no: {}", answer.reason),
+        },
+        Verdict::Unknown => format!(
+            "; `clew mappable --oracle {}` says unknown: {}",
+            choice.name(),
+            if answer.search.as_ref().is_some_and(|s| s.complete) {
+                "no twin exists, yet no built-in robot of this oracle finishes here"
             } else {
-                "fixed-epsilon"
+                "its twin search stopped at its bound"
             }
         ),
-        _ => String::new(),
-    }
+        Verdict::Yes => format!(
+            "; `clew mappable --oracle {}` says yes, so this stop is the algorithm's own limit",
+            choice.name()
+        ),
+    };
+    (why, twin)
 }
 
 /// Exit 1 with the reason (and `why`), unless the run finished with a
