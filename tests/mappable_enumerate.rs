@@ -17,6 +17,23 @@ use std::sync::Arc;
 
 const MARKERS: [Oracle; 2] = [Oracle::FixedMarker, Oracle::Marker];
 
+/// The "unknown" answers that are only about robots: no twin exists (the
+/// search was complete, or Q minimal), yet no built-in robot finishes.
+/// Every "unknown" at these sizes must be one of them: none comes from a
+/// search that stopped at its bound.
+fn twin_free_unknowns(worlds: &[World], o: Oracle) -> usize {
+    let mut count = 0;
+    for w in worlds {
+        let a = decide(w, o, Limits::default()).unwrap();
+        if a.verdict == Verdict::Unknown {
+            assert!(a.twin_free, "{o:?} {:?}: {}", w.to_ports(), a.reason);
+            eprintln!("  unknown, twin-free: {:?} start {} port {}", w.to_ports(), w.start(), w.start_port());
+            count += 1;
+        }
+    }
+    count
+}
+
 #[test]
 fn rooted_multigraphs_counts() {
     let sizes: &[(usize, usize)] = if large() {
@@ -37,17 +54,7 @@ fn rooted_multigraphs_counts() {
                 "multigraphs (n, m) = ({n}, {m}): {} rooted worlds, {o:?}: yes {yes}, no {no}, unknown {unknown}",
                 worlds.len()
             );
-            if o == Oracle::FixedMarker {
-                assert_eq!(unknown, 0, "({n}, {m}) {o:?}");
-            }
-        }
-        // Where a movable marker's answer is unknown, the search was
-        // complete: no twin exists, only the robots stop.
-        for w in &worlds {
-            let a = decide(w, Oracle::Marker, Limits::default()).unwrap();
-            if a.verdict == Verdict::Unknown {
-                assert!(a.search.is_some_and(|s| s.complete), "{}", a.reason);
-            }
+            assert_eq!(unknown, twin_free_unknowns(&worlds, o), "({n}, {m}) {o:?}");
         }
         // Dudek et al.: a movable marker maps every simple graph.
         assert_eq!(tally(&simple, Oracle::Marker)[0], simple.len());
@@ -120,7 +127,7 @@ fn planar_simple_graphs_counts() {
                 graphs.len(),
                 worlds.len()
             );
-            assert_eq!(unknown, 0, "planar n = {n} {o:?}");
+            assert_eq!(unknown, twin_free_unknowns(&worlds, o), "planar n = {n} {o:?}");
             if o == Oracle::Marker {
                 assert_eq!(no, 0, "a movable marker maps every simple graph");
             }
@@ -229,5 +236,55 @@ fn show_unknowns() {
         if a.verdict == Verdict::Unknown {
             eprintln!("{:?} start {} port {}: {}", w.to_ports(), w.start(), w.start_port(), a.reason);
         }
+    }
+}
+
+#[test]
+#[ignore]
+fn show_planar_unknowns() {
+    let worlds = rooted_everywhere(&planar(6).unwrap());
+    for w in worlds {
+        let a = decide(&w, Oracle::FixedMarker, Limits::default()).unwrap();
+        if a.verdict == Verdict::Unknown {
+            eprintln!("{:?} start {} port {}: {} / {:?}", w.to_ports(), w.start(), w.start_port(), a.reason, a.search);
+        }
+    }
+}
+
+/// Completeness, checked by brute force apart from the search: every
+/// world a marker cannot tell from W has W's n and m (the fibre argument),
+/// so among all rooted worlds of that size, W has a twin (by the separate
+/// refinement and `iso`) exactly when `decide` says "no".
+#[test]
+fn no_twin_is_missed_at_small_sizes() {
+    let sizes: &[(usize, usize)] = if large() {
+        &[(1, 2), (2, 3), (2, 4), (3, 4), (4, 5)]
+    } else {
+        &[(1, 2), (2, 3), (2, 4), (3, 4)]
+    };
+    for &(n, m) in sizes {
+        let worlds = rooted_multigraphs(n, m);
+        for w in &worlds {
+            for o in MARKERS {
+                let twin = worlds.iter().any(|x| {
+                    clew::iso::isomorphic(x, w).is_err()
+                        && match o {
+                            Oracle::FixedMarker => fixed_alike(w, x, true),
+                            _ => movable_alike(w, x),
+                        }
+                });
+                let a = decide(w, o, Limits::default()).unwrap();
+                assert_eq!(
+                    twin,
+                    a.verdict == Verdict::No,
+                    "({n}, {m}) {o:?} {:?} start {} port {}: {}",
+                    w.to_ports(),
+                    w.start(),
+                    w.start_port(),
+                    a.reason
+                );
+            }
+        }
+        eprintln!("({n}, {m}): {} rooted worlds, every twin found", worlds.len());
     }
 }

@@ -51,6 +51,8 @@ struct Report<'a> {
     oracle: &'a str,
     verdict: &'a str,
     reason: &'a str,
+    /// Proven that no twin exists.
+    twin_free: bool,
     twin: Option<Twin>,
     search: Option<Search>,
 }
@@ -105,6 +107,7 @@ pub fn run(args: MappableArgs) -> CliResult {
             oracle: &args.oracle,
             verdict: answer.verdict.word(),
             reason: &answer.reason,
+            twin_free: answer.twin_free,
             twin: answer.twin.as_ref().zip(scenario).map(|(t, scenario)| Twin {
                 n: t.n(),
                 m: t.m(),

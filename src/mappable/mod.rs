@@ -133,6 +133,9 @@ pub struct Answer {
     /// With "no": the twin, its start at room 0.
     pub twin: Option<World>,
     pub search: Option<SearchReport>,
+    /// Proven: no world is a twin (so an "unknown" is only about robots
+    /// knowing when to stop).
+    pub twin_free: bool,
 }
 
 /// Limits, so that an absurd input ends with "unknown" and its reason.
@@ -161,6 +164,7 @@ pub fn decide(world: &World, oracle: Oracle, limits: Limits) -> Result<Answer, S
         reason,
         twin: None,
         search: None,
+        twin_free: true,
     };
     Ok(match oracle {
         Oracle::Nothing => no_oracle(world)?,
@@ -209,6 +213,7 @@ fn no_oracle(world: &World) -> Result<Answer, String> {
             },
             twin: None,
             search: None,
+            twin_free: true,
         });
     };
     let twin = cover::double_cover(world, (v, p)).map_err(|e| format!("the 2-fold cover: {e}"))?;
@@ -238,6 +243,7 @@ fn no_oracle(world: &World) -> Result<Answer, String> {
         ),
         twin: Some(twin),
         search: None,
+        twin_free: false,
     })
 }
 
@@ -309,12 +315,21 @@ fn answer(verdict: Verdict, reason: String, search: Option<SearchReport>) -> Ans
         reason,
         twin: None,
         search,
+        twin_free: false,
+    }
+}
+
+/// An answer after a proof that no twin exists.
+fn twin_free(verdict: Verdict, reason: String, search: Option<SearchReport>) -> Answer {
+    Answer {
+        twin_free: true,
+        ..answer(verdict, reason, search)
     }
 }
 
 fn marker(world: &World, oracle: Oracle, limits: Limits) -> Result<Answer, String> {
     let Some(q) = Quotient::of(world).map_err(|e| e.to_string())? else {
-        return Ok(answer(Verdict::Yes, ONE_ROOM.into(), None));
+        return Ok(twin_free(Verdict::Yes, ONE_ROOM.into(), None));
     };
     let states = 2 * world.m();
     if q.minimal() {
@@ -330,7 +345,7 @@ fn marker(world: &World, oracle: Oracle, limits: Limits) -> Result<Answer, Strin
             }
         );
         let (verdict, reason) = no_twin(world, oracle, why, limits);
-        return Ok(answer(verdict, reason, None));
+        return Ok(twin_free(verdict, reason, None));
     }
     if oracle == Oracle::Marker {
         return movable(world, &q, limits);
@@ -376,6 +391,7 @@ fn marker(world: &World, oracle: Oracle, limits: Limits) -> Result<Answer, Strin
                 reason,
                 twin: Some(twin),
                 search: Some(report),
+                twin_free: false,
             })
         }
         Search::Stopped { nodes, leaves } => {
@@ -405,7 +421,7 @@ fn marker(world: &World, oracle: Oracle, limits: Limits) -> Result<Answer, Strin
                 if leaves == 1 { " was" } else { " were all" },
             );
             let (verdict, reason) = no_twin(world, oracle, why, limits);
-            Ok(answer(verdict, reason, Some(report)))
+            Ok(twin_free(verdict, reason, Some(report)))
         }
     }
 }
@@ -422,7 +438,7 @@ fn movable(world: &World, q: &Quotient, limits: Limits) -> Result<Answer, String
              so that fixes every door: no twin exists"
         );
         let (verdict, reason) = no_twin(world, Oracle::Marker, why, limits);
-        return Ok(answer(verdict, reason, None));
+        return Ok(twin_free(verdict, reason, None));
     }
     let mut checked = 0u64;
     let mut undecided: Option<String> = None;
@@ -457,6 +473,7 @@ fn movable(world: &World, q: &Quotient, limits: Limits) -> Result<Answer, String
                 reason,
                 twin: Some(twin),
                 search: Some(report),
+                twin_free: false,
             })
         }
         rejoin::Rejoin::Stopped { candidates } => {
@@ -489,7 +506,7 @@ fn movable(world: &World, q: &Quotient, limits: Limits) -> Result<Answer, String
                 plural(candidates as usize - 1)
             );
             let (verdict, reason) = no_twin(world, Oracle::Marker, why, limits);
-            Ok(answer(verdict, reason, Some(report)))
+            Ok(twin_free(verdict, reason, Some(report)))
         }
     }
 }

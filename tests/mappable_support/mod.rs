@@ -143,6 +143,7 @@ pub fn movable_alike(a: &World, b: &World) -> bool {
 pub fn check(world: &World, oracle: Oracle, answer: &Answer) {
     match answer.verdict {
         Verdict::No => {
+            assert!(!answer.twin_free);
             let twin = answer.twin.as_ref().expect("a no carries a twin");
             assert!(
                 isomorphic(twin, world).is_err(),
@@ -167,7 +168,7 @@ pub fn check(world: &World, oracle: Oracle, answer: &Answer) {
             assert_eq!(back.world.as_ref(), twin);
         }
         Verdict::Yes => {
-            assert!(answer.twin.is_none());
+            assert!(answer.twin.is_none() && answer.twin_free);
             for name in oracle.algorithms() {
                 if name.starts_with("bounded") {
                     continue;
