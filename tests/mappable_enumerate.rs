@@ -228,29 +228,6 @@ fn figure_4_worlds() {
     }
 }
 
-#[test]
-#[ignore]
-fn show_unknowns() {
-    for w in rooted_multigraphs(3, 4) {
-        let a = decide(&w, Oracle::Marker, Limits::default()).unwrap();
-        if a.verdict == Verdict::Unknown {
-            eprintln!("{:?} start {} port {}: {}", w.to_ports(), w.start(), w.start_port(), a.reason);
-        }
-    }
-}
-
-#[test]
-#[ignore]
-fn show_planar_unknowns() {
-    let worlds = rooted_everywhere(&planar(6).unwrap());
-    for w in worlds {
-        let a = decide(&w, Oracle::FixedMarker, Limits::default()).unwrap();
-        if a.verdict == Verdict::Unknown {
-            eprintln!("{:?} start {} port {}: {} / {:?}", w.to_ports(), w.start(), w.start_port(), a.reason, a.search);
-        }
-    }
-}
-
 /// Completeness, checked by brute force apart from the search: every
 /// world a marker cannot tell from W has W's n and m (the fibre argument),
 /// so among all rooted worlds of that size, W has a twin (by the separate

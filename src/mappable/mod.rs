@@ -234,7 +234,7 @@ fn no_oracle(world: &World) -> Result<Answer, String> {
              rooms against W's {}, every room keeping its rotation; forgetting the copy maps each \
              (room, entry door) state onto one of W's with the same degree, door by door, so \
              every walk meets the same degrees in both (partition refinement on both worlds: the \
-             starts share one of {} classes)",
+             starts share a class, of {} in all)",
             far.vertex,
             far.port,
             twin.n(),
