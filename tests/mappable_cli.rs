@@ -34,47 +34,117 @@ fn k4_fixed_marker_no_with_a_twin_that_distinguish_confirms() {
     let k4 = k4(dir.path());
     let twin = dir.path().join("twin.ron");
     let twin_s = twin.to_str().unwrap();
-    let o = clew(&["mappable", &k4, "--oracle", "fixed-marker", "--twin-out", twin_s]);
+    let o = clew(&[
+        "mappable",
+        &k4,
+        "--oracle",
+        "fixed-marker",
+        "--twin-out",
+        twin_s,
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("verdict: no"), "{}", stdout(&o));
     assert!(twin.exists());
     // Not overwritten without --force.
     let before = std::fs::read(&twin).unwrap();
-    let o = clew(&["mappable", &k4, "--oracle", "fixed-marker", "--twin-out", twin_s]);
+    let o = clew(&[
+        "mappable",
+        &k4,
+        "--oracle",
+        "fixed-marker",
+        "--twin-out",
+        twin_s,
+    ]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert_eq!(std::fs::read(&twin).unwrap(), before);
-    let o = clew(&["mappable", &k4, "--oracle", "fixed-marker", "--twin-out", twin_s, "--force"]);
+    let o = clew(&[
+        "mappable",
+        &k4,
+        "--oracle",
+        "fixed-marker",
+        "--twin-out",
+        twin_s,
+        "--force",
+    ]);
     assert!(o.status.success());
     // distinguish: a fixed marker cannot tell them apart, a movable one can.
     let o = clew(&["distinguish", &k4, twin_s, "--oracle", "fixed-marker"]);
     assert!(stdout(&o).contains("indistinguishable"), "{}", stdout(&o));
     let o = clew(&["distinguish", &k4, twin_s, "--oracle", "marker"]);
-    assert!(stdout(&o).contains("distinguished by the actions"), "{}", stdout(&o));
-    for oracle in ["none", "fixed-epsilon", "movable-epsilon", "knots-door", "circumference", "bounded"] {
+    assert!(
+        stdout(&o).contains("distinguished by the actions"),
+        "{}",
+        stdout(&o)
+    );
+    for oracle in [
+        "none",
+        "fixed-epsilon",
+        "movable-epsilon",
+        "knots-door",
+        "circumference",
+        "bounded",
+    ] {
         let o = clew(&["distinguish", &k4, twin_s, "--oracle", oracle]);
         assert!(o.status.success(), "{oracle}: {}", stderr(&o));
-        let want = if oracle == "none" { "indistinguishable" } else { "distinguished" };
-        assert!(stdout(&o).lines().last().unwrap().starts_with(want), "{oracle}: {}", stdout(&o));
+        let want = if oracle == "none" {
+            "indistinguishable"
+        } else {
+            "distinguished"
+        };
+        assert!(
+            stdout(&o).lines().last().unwrap().starts_with(want),
+            "{oracle}: {}",
+            stdout(&o)
+        );
     }
     // A pebble run that stops names the reason and can write the twin.
     let run_twin = dir.path().join("run-twin.ron");
-    let o = clew(&["run", &k4, "--algo", "fixed-marker", "--twin-out", run_twin.to_str().unwrap()]);
+    let o = clew(&[
+        "run",
+        &k4,
+        "--algo",
+        "fixed-marker",
+        "--twin-out",
+        run_twin.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(1));
-    assert!(stderr(&o).contains("no robot with this oracle can map this world"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("no robot with this oracle can map this world"),
+        "{}",
+        stderr(&o)
+    );
     assert!(run_twin.exists());
 }
 
 #[test]
 fn json_is_the_same_bytes_twice_and_names_the_verdict() {
-    let args = ["mappable", "scenarios/torus-4x4.ron", "--oracle", "fixed-marker", "--json"];
+    let args = [
+        "mappable",
+        "scenarios/torus-4x4.ron",
+        "--oracle",
+        "fixed-marker",
+        "--json",
+    ];
     let (a, b) = (clew(&args), clew(&args));
     assert!(a.status.success());
     assert_eq!(a.stdout, b.stdout);
     let v: serde_json::Value = serde_json::from_slice(&a.stdout).unwrap();
     assert_eq!(v["verdict"], "no");
-    assert!(v["twin"]["scenario"].as_str().unwrap().starts_with("Scenario("));
+    assert!(
+        v["twin"]["scenario"]
+            .as_str()
+            .unwrap()
+            .starts_with("Scenario(")
+    );
     let v: serde_json::Value = serde_json::from_slice(
-        &clew(&["mappable", "scenarios/tree.ron", "--oracle", "none", "--json"]).stdout,
+        &clew(&[
+            "mappable",
+            "scenarios/tree.ron",
+            "--oracle",
+            "none",
+            "--json",
+        ])
+        .stdout,
     )
     .unwrap();
     assert_eq!(v["verdict"], "yes");
@@ -97,14 +167,41 @@ fn bad_input_is_one_line_and_exit_2() {
     for args in [
         vec!["mappable", "scenarios/tree.ron", "--oracle", "pebble"],
         vec!["mappable", "no-such.ron", "--oracle", "marker"],
-        vec!["mappable", "scenarios/tree.ron", "--oracle", "marker", "--twin-out", "/no/such/dir/t.ron"],
+        vec![
+            "mappable",
+            "scenarios/tree.ron",
+            "--oracle",
+            "marker",
+            "--twin-out",
+            "/no/such/dir/t.ron",
+        ],
         vec!["distinguish", "cycle:3", "cycle:4", "--oracle", "nothing"],
-        vec!["distinguish", "cycle:3", "cycle:4", "--oracle", "marker", "--any-port"],
-        vec!["distinguish", "cycle:3", "cycle:4", "--oracle", "marker", "--length", "2"],
+        vec![
+            "distinguish",
+            "cycle:3",
+            "cycle:4",
+            "--oracle",
+            "marker",
+            "--any-port",
+        ],
+        vec![
+            "distinguish",
+            "cycle:3",
+            "cycle:4",
+            "--oracle",
+            "marker",
+            "--length",
+            "2",
+        ],
     ] {
         let o = clew(&args);
         assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
-        assert_eq!(stderr(&o).trim_end().lines().count(), 1, "{args:?}: {}", stderr(&o));
+        assert_eq!(
+            stderr(&o).trim_end().lines().count(),
+            1,
+            "{args:?}: {}",
+            stderr(&o)
+        );
     }
 }
 
@@ -114,9 +211,20 @@ fn the_bound_is_stated_and_an_absurd_world_ends() {
     let o = clew(&["mappable", "scenarios/torus-4x4.ron", "--oracle", "marker"]);
     assert!(stdout(&o).contains("verdict: yes"), "{}", stdout(&o));
     // A tiny bound on K4-like searches is stated in the answer.
-    let o = clew(&["mappable", "scenarios/torus-4x4.ron", "--oracle", "fixed-marker", "--bound", "3"]);
+    let o = clew(&[
+        "mappable",
+        "scenarios/torus-4x4.ron",
+        "--oracle",
+        "fixed-marker",
+        "--bound",
+        "3",
+    ]);
     assert!(stdout(&o).contains("verdict: unknown"), "{}", stdout(&o));
-    assert!(stdout(&o).contains("bound of 3 partial worlds"), "{}", stdout(&o));
+    assert!(
+        stdout(&o).contains("bound of 3 partial worlds"),
+        "{}",
+        stdout(&o)
+    );
     // A large lattice: minimal, decided without a search.
     let o = clew(&["mappable", "lattice:60x60", "--oracle", "none"]);
     assert!(stdout(&o).contains("verdict: no"));

@@ -27,7 +27,12 @@ fn twin_free_unknowns(worlds: &[World], o: Oracle) -> usize {
         let a = decide(w, o, Limits::default()).unwrap();
         if a.verdict == Verdict::Unknown {
             assert!(a.twin_free, "{o:?} {:?}: {}", w.to_ports(), a.reason);
-            eprintln!("  unknown, twin-free: {:?} start {} port {}", w.to_ports(), w.start(), w.start_port());
+            eprintln!(
+                "  unknown, twin-free: {:?} start {} port {}",
+                w.to_ports(),
+                w.start(),
+                w.start_port()
+            );
             count += 1;
         }
     }
@@ -37,7 +42,22 @@ fn twin_free_unknowns(worlds: &[World], o: Oracle) -> usize {
 #[test]
 fn rooted_multigraphs_counts() {
     let sizes: &[(usize, usize)] = if large() {
-        &[(1, 1), (1, 2), (2, 1), (2, 2), (2, 3), (2, 4), (3, 2), (3, 3), (3, 4), (4, 3), (4, 4), (4, 5), (4, 6), (5, 6)]
+        &[
+            (1, 1),
+            (1, 2),
+            (2, 1),
+            (2, 2),
+            (2, 3),
+            (2, 4),
+            (3, 2),
+            (3, 3),
+            (3, 4),
+            (4, 3),
+            (4, 4),
+            (4, 5),
+            (4, 6),
+            (5, 6),
+        ]
     } else {
         &[(1, 1), (1, 2), (2, 2), (2, 3), (3, 3), (3, 4)]
     };
@@ -127,7 +147,11 @@ fn planar_simple_graphs_counts() {
                 graphs.len(),
                 worlds.len()
             );
-            assert_eq!(unknown, twin_free_unknowns(&worlds, o), "planar n = {n} {o:?}");
+            assert_eq!(
+                unknown,
+                twin_free_unknowns(&worlds, o),
+                "planar n = {n} {o:?}"
+            );
             if o == Oracle::Marker {
                 assert_eq!(no, 0, "a movable marker maps every simple graph");
             }
@@ -176,7 +200,11 @@ fn pebble_robots_stop_only_where_no_robot_could_finish() {
                 Some(Halt::Cannot(_)) => {
                     let a = decide(&w, o, Limits::default()).unwrap();
                     check(&w, o, &a);
-                    assert_ne!(a.verdict, Verdict::Yes, "{name} stops on a yes world, seed {seed}");
+                    assert_ne!(
+                        a.verdict,
+                        Verdict::Yes,
+                        "{name} stops on a yes world, seed {seed}"
+                    );
                     stops[(a.verdict == Verdict::Unknown) as usize] += 1;
                 }
                 Some(h) => panic!("{name} seed {seed}: {h}"),
@@ -262,6 +290,9 @@ fn no_twin_is_missed_at_small_sizes() {
                 );
             }
         }
-        eprintln!("({n}, {m}): {} rooted worlds, every twin found", worlds.len());
+        eprintln!(
+            "({n}, {m}): {} rooted worlds, every twin found",
+            worlds.len()
+        );
     }
 }

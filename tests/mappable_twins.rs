@@ -46,12 +46,22 @@ fn every_algorithm_name_and_none_name_an_oracle() {
             a.name
         );
     }
-    assert!(oracle("pebble").unwrap_err().contains("unknown oracle `pebble`"));
+    assert!(
+        oracle("pebble")
+            .unwrap_err()
+            .contains("unknown oracle `pebble`")
+    );
 }
 
 #[test]
 fn the_strings_map_every_world() {
-    for name in ["fixed-epsilon", "movable-epsilon", "knots-vertex", "circumference", "bounded"] {
+    for name in [
+        "fixed-epsilon",
+        "movable-epsilon",
+        "knots-vertex",
+        "circumference",
+        "bounded",
+    ] {
         let a = decide_checked(&load("torus-4x4"), oracle(name).unwrap());
         assert_eq!(a.verdict, Verdict::Yes, "{name}");
     }
@@ -134,9 +144,21 @@ fn cycles_have_no_fixed_marker_twin() {
 /// are minimal for a marker at a corner and quick).
 #[test]
 fn shipped_scenarios() {
-    for name in ["cycle-3", "cycle-4", "cycle-6", "lattice-4x4", "office", "one-room", "parallel",
-        "petersen", "self-loop", "torus-4x4", "tree", "triangle-tail", "holes-10x10"]
-    {
+    for name in [
+        "cycle-3",
+        "cycle-4",
+        "cycle-6",
+        "lattice-4x4",
+        "office",
+        "one-room",
+        "parallel",
+        "petersen",
+        "self-loop",
+        "torus-4x4",
+        "tree",
+        "triangle-tail",
+        "holes-10x10",
+    ] {
         let w = load(name);
         for o in [Oracle::Nothing, Oracle::FixedMarker, Oracle::Marker] {
             let a = decide_checked(&w, o);
@@ -159,7 +181,9 @@ fn random_worlds_answers_check() {
         };
         for o in [Oracle::Nothing, Oracle::FixedMarker, Oracle::Marker] {
             let a = decide_checked(&w, o);
-            *tally.entry((format!("{o:?}"), a.verdict.word())).or_insert(0) += 1;
+            *tally
+                .entry((format!("{o:?}"), a.verdict.word()))
+                .or_insert(0) += 1;
         }
     }
     eprintln!("{tally:?}");

@@ -30,9 +30,11 @@
 //!   from v0 to v_k through S. It never guesses: if every edge of U is
 //!   deferred in the thorough pass too, the run stops with `Halt::Cannot`.
 //!   Measured probes go at most two crossings past S, so this is no proof
-//!   that it finishes wherever some walk could tell; in clew's tests it gives
-//!   up only where the start looks the same from two of its doors to every
-//!   walk (`distinguish::start_doors_alike`), where no walk can tell.
+//!   that it finishes wherever some walk could tell. On clew's random
+//!   worlds it gives up only where `clew mappable --oracle fixed-marker`
+//!   finds a twin, so that no robot could finish; among the planar
+//!   embeddings with 6 vertices, rooted everywhere, it gives up once where
+//!   no twin exists (the automaton is minimal; docs/results.md).
 //!
 //! All rejected: v_u is new. Probes and the ways of a thorough question
 //! are `validate`, like the test path; the way back from a deferred e is

@@ -32,9 +32,16 @@
 //!    v_k (only on worlds with two doors of one vertex to one neighbour):
 //!    the robot does not guess but defers e. It fetches the marker from v_k,
 //!    puts e back in U and takes the closest edge not deferred; e is tried
-//!    again after the next augmentation. If every edge of U is deferred
-//!    with S unchanged, the run stops with `Halt::Cannot`.
-//!    Otherwise loop augmentation, and the robot fetches the marker from v_k.
+//!    again after the next augmentation. Otherwise loop augmentation, and
+//!    the robot fetches the marker from v_k.
+//! 4. If every edge of U is deferred with S unchanged, a movable marker can
+//!    still do what a fixed one does: the robot carries it to v0 through S
+//!    (`travel`), puts it down and goes on from S as `fixed-marker`, with
+//!    that robot's thorough questions. Only if that stops too does the run
+//!    stop with `Halt::Cannot`. Runs that never get stuck are unchanged.
+//!    (`clew mappable --oracle marker` says whether any robot could finish
+//!    where it stops: at the sizes tested it stops only on worlds with a
+//!    twin, or with none but where neither robot finds the telling walk.)
 //!
 //! Intents: every crossing of steps 1 and 2 is `validate`, the way back to
 //! v_u after a fruitless tour `retrace`.

@@ -77,7 +77,8 @@ struct Search {
 }
 
 pub fn run(args: MappableArgs) -> CliResult {
-    let kind = mappable::oracle(&args.oracle).map_err(|e| Failure::input(format!("--oracle: {e}")))?;
+    let kind =
+        mappable::oracle(&args.oracle).map_err(|e| Failure::input(format!("--oracle: {e}")))?;
     if let Some(out) = &args.twin_out {
         clew::fsio::check_writable(out, args.force)
             .map_err(|e| Failure::input(format!("--twin-out {e}")))?;
@@ -108,11 +109,15 @@ pub fn run(args: MappableArgs) -> CliResult {
             verdict: answer.verdict.word(),
             reason: &answer.reason,
             twin_free: answer.twin_free,
-            twin: answer.twin.as_ref().zip(scenario).map(|(t, scenario)| Twin {
-                n: t.n(),
-                m: t.m(),
-                scenario,
-            }),
+            twin: answer
+                .twin
+                .as_ref()
+                .zip(scenario)
+                .map(|(t, scenario)| Twin {
+                    n: t.n(),
+                    m: t.m(),
+                    scenario,
+                }),
             search: answer.search.as_ref().map(|s| Search {
                 from: s.from,
                 classes: s.classes,

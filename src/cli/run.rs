@@ -54,7 +54,12 @@ pub fn run(args: RunArgs) -> CliResult {
     let choice = Choice::new(&args.algo, args.length).map_err(Failure::input)?;
     let scenario = clew::scenario::load(&args.scenario).map_err(Failure::input)?;
     // Before the run, so that an unusable path fails at once, not after it.
-    for out in args.map_out.iter().chain(&args.trace_out).chain(&args.twin_out) {
+    for out in args
+        .map_out
+        .iter()
+        .chain(&args.trace_out)
+        .chain(&args.twin_out)
+    {
         check_writable(out, args.force)?;
     }
     let (n, m) = (scenario.world.n() as u64, scenario.world.m() as u64);
@@ -125,7 +130,12 @@ fn why_not(
     };
     let answer = match mappable::decide(world, oracle, mappable::Limits::default()) {
         Ok(answer) => answer,
-        Err(e) => return (format!(" (`clew mappable` cannot decide this world: {e})"), None),
+        Err(e) => {
+            return (
+                format!(" (`clew mappable` cannot decide this world: {e})"),
+                None,
+            );
+        }
     };
     let twin = mappable::twin_scenario(name, choice.name(), &answer);
     let why = match answer.verdict {

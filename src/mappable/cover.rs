@@ -33,8 +33,7 @@ pub fn chord(world: &World) -> Option<(usize, usize)> {
         }
     }
     world.edges().find_map(|(v, p, e)| {
-        let tree = tree_port[e.vertex] == Some((e.vertex, e.port))
-            || tree_port[v] == Some((v, p));
+        let tree = tree_port[e.vertex] == Some((e.vertex, e.port)) || tree_port[v] == Some((v, p));
         (!tree).then_some((v, p))
     })
 }

@@ -211,7 +211,11 @@ impl<'w> Pebble<'w> {
             for s in 0..states {
                 key.clear();
                 key.push(class[s]);
-                key.extend(succ[offsets[s]..offsets[s + 1]].iter().map(|&t| class[t as usize]));
+                key.extend(
+                    succ[offsets[s]..offsets[s + 1]]
+                        .iter()
+                        .map(|&t| class[t as usize]),
+                );
                 let fresh = ids.len() as u32;
                 next.push(*ids.entry(key.clone()).or_insert(fresh));
             }

@@ -96,7 +96,10 @@ impl Quotient {
             }
         }
         q.fibre = size[0];
-        debug_assert!(size.iter().all(|&s| s == q.fibre), "fibres differ: {size:?}");
+        debug_assert!(
+            size.iter().all(|&s| s == q.fibre),
+            "fibres differ: {size:?}"
+        );
         Ok(Some(q))
     }
 

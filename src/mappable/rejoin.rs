@@ -18,6 +18,9 @@
 use crate::iso::isomorphic;
 use crate::world::World;
 
+/// One pairing of a group: (port, port) joins, a port being (room, port).
+type Joins = Vec<((usize, usize), (usize, usize))>;
+
 /// The default bound on candidates.
 pub const BOUND: u64 = 100_000;
 
@@ -30,10 +33,17 @@ enum Group {
 
 /// How the search over re-pairings ended.
 pub enum Rejoin {
-    Found { twin: World, candidates: u64 },
+    Found {
+        twin: World,
+        candidates: u64,
+    },
     /// Every re-pairing was checked; `undecided` ones could not be.
-    Exhausted { candidates: u64 },
-    Stopped { candidates: u64 },
+    Exhausted {
+        candidates: u64,
+    },
+    Stopped {
+        candidates: u64,
+    },
 }
 
 /// Whether W has doors whose pairing the marker cannot see.
@@ -47,7 +57,11 @@ fn groups(world: &World) -> Vec<Group> {
     for (v, p, e) in world.edges() {
         seen.entry((v.min(e.vertex), v.max(e.vertex)))
             .or_default()
-            .push(if v <= e.vertex { (p, e.port) } else { (e.port, p) });
+            .push(if v <= e.vertex {
+                (p, e.port)
+            } else {
+                (e.port, p)
+            });
     }
     for ((u, v), pairs) in seen {
         if pairs.len() < 2 {
@@ -70,7 +84,7 @@ fn groups(world: &World) -> Vec<Group> {
 }
 
 /// Every pairing of one group, in a fixed order.
-fn pairings(group: &Group) -> Vec<Vec<((usize, usize), (usize, usize))>> {
+fn pairings(group: &Group) -> Vec<Joins> {
     match group {
         Group::Between(a, b) => permutations(b.len())
             .into_iter()
@@ -96,7 +110,7 @@ fn permutations(k: usize) -> Vec<Vec<usize>> {
     out
 }
 
-fn matchings(ports: &[(usize, usize)]) -> Vec<Vec<((usize, usize), (usize, usize))>> {
+fn matchings(ports: &[(usize, usize)]) -> Vec<Joins> {
     let Some((&first, rest)) = ports.split_first() else {
         return vec![Vec::new()];
     };

@@ -32,7 +32,10 @@ pub struct Told {
 }
 
 fn list<T: std::fmt::Display>(xs: &[T]) -> String {
-    xs.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(", ")
+    xs.iter()
+        .map(|x| x.to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// Decides it; `length` is the string length for the `bounded` oracle.
@@ -63,7 +66,10 @@ pub fn tell(
                 _ => None,
             };
             let r = Refinement::marked(a, b, [mark(sa), mark(sb)]).map_err(|e| e.to_string())?;
-            let (s, t) = (r.state(0, sa).map_err(|e| e.to_string())?, r.state(1, sb).map_err(|e| e.to_string())?);
+            let (s, t) = (
+                r.state(0, sa).map_err(|e| e.to_string())?,
+                r.state(1, sb).map_err(|e| e.to_string())?,
+            );
             Ok(match r.walk(s, t) {
                 None => Told {
                     alike: true,
@@ -90,7 +96,11 @@ pub fn tell(
                              {y} in B",
                             list(&walk),
                             walk.len(),
-                            sensed.iter().map(|s| s.to_string()).collect::<Vec<_>>().join("; ")
+                            sensed
+                                .iter()
+                                .map(|s| s.to_string())
+                                .collect::<Vec<_>>()
+                                .join("; ")
                         )
                     },
                 },
@@ -163,13 +173,16 @@ fn by_run(
         let w = w.with_start(s.vertex, s.port).map_err(|e| e.to_string())?;
         let max = (MAX_EVENTS / 4) as u64;
         let out = crate::run::run(&Arc::new(w), &choice, Some(max), &mut events[i]);
-        if let Some(h) = out.halt.filter(|h| !matches!(h, crate::body::Halt::Cannot(_))) {
+        if let Some(h) = out
+            .halt
+            .filter(|h| !matches!(h, crate::body::Halt::Cannot(_)))
+        {
             return Err(format!("{} stopped: {h}", choice.label()));
         }
     }
     let first = events[0].iter().zip(&events[1]).position(|(x, y)| x != y);
-    let first = first.or((events[0].len() != events[1].len())
-        .then(|| events[0].len().min(events[1].len())));
+    let first = first
+        .or((events[0].len() != events[1].len()).then(|| events[0].len().min(events[1].len())));
     let Some(k) = first else {
         return Ok(Told {
             alike: true,

@@ -138,7 +138,7 @@ impl<'q> State<'q> {
         let mut kinds = Vec::new();
         for &(c, t) in &orbits {
             let d = q.degree[c as usize];
-            if d % t != 0 || (q.fibre * t) % d != 0 {
+            if !d.is_multiple_of(t) || !(q.fibre * t).is_multiple_of(d) {
                 return None;
             }
             let count = q.fibre * t / d;
@@ -208,7 +208,8 @@ impl<'q> State<'q> {
     fn open_port(&self, mut cursor: usize) -> Option<(usize, usize)> {
         while cursor < self.order.len() {
             let r = self.order[cursor];
-            if let Some(p) = (self.base[r]..self.base[r + 1]).find(|&p| self.mate[p] == usize::MAX) {
+            if let Some(p) = (self.base[r]..self.base[r + 1]).find(|&p| self.mate[p] == usize::MAX)
+            {
                 return Some((cursor, p));
             }
             cursor += 1;
@@ -216,7 +217,12 @@ impl<'q> State<'q> {
         None
     }
 
-    fn grow(&mut self, cursor: usize, world: &World, accept: &mut dyn FnMut(&World) -> bool) -> Grown {
+    fn grow(
+        &mut self,
+        cursor: usize,
+        world: &World,
+        accept: &mut dyn FnMut(&World) -> bool,
+    ) -> Grown {
         self.nodes += 1;
         if self.nodes > self.bound {
             return Grown::Bound;
