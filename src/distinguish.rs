@@ -184,21 +184,6 @@ pub enum Mark {
     Door { vertex: usize, port: usize },
 }
 
-impl Mark {
-    /// The mark a fixed oracle leaves at a world's start: the pebble on the
-    /// start vertex, or the string pointing at the start reference.
-    pub fn at_start(world: &World, door: bool) -> Mark {
-        if door {
-            Mark::Door {
-                vertex: world.start(),
-                port: world.start_port(),
-            }
-        } else {
-            Mark::Vertex(world.start())
-        }
-    }
-}
-
 /// What the robot senses in one state: the degree, and the mark if it
 /// stands on it (for a string, the relative door it points at).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -265,7 +265,7 @@ fn no_twin_is_missed_at_small_sizes() {
     let sizes: &[(usize, usize)] = if large() {
         &[(1, 2), (2, 3), (2, 4), (3, 4), (4, 5)]
     } else {
-        &[(1, 2), (2, 3), (2, 4), (3, 4)]
+        &[(1, 2), (2, 3), (2, 4)]
     };
     for &(n, m) in sizes {
         let worlds = rooted_multigraphs(n, m);

@@ -217,14 +217,24 @@ fn no_oracle(world: &World) -> Result<Answer, String> {
         });
     };
     let twin = cover::double_cover(world, (v, p)).map_err(|e| format!("the 2-fold cover: {e}"))?;
-    let r = Refinement::new(world, &twin).map_err(|e| e.to_string())?;
-    let (s, t) = (
-        r.state_at(0, world.start(), world.start_port()),
-        r.state_at(1, twin.start(), twin.start_port()),
-    );
-    if !r.equivalent(s, t) {
-        return Err("internal error: the 2-fold cover is told apart from W".into());
-    }
+    // The covering map is the proof; refinement checks it again where that
+    // is quick (both worlds together, 6m states).
+    let checked = if 6 * world.m() <= CHECK_STATES {
+        let r = Refinement::new(world, &twin).map_err(|e| e.to_string())?;
+        let (s, t) = (
+            r.state_at(0, world.start(), world.start_port()),
+            r.state_at(1, twin.start(), twin.start_port()),
+        );
+        if !r.equivalent(s, t) {
+            return Err("internal error: the 2-fold cover is told apart from W".into());
+        }
+        format!(
+            " (partition refinement on both worlds: the starts share a class, of {} in all)",
+            r.classes()
+        )
+    } else {
+        String::new()
+    };
     let far = world.end(v, p);
     Ok(Answer {
         verdict: Verdict::No,
@@ -233,19 +243,20 @@ fn no_oracle(world: &World) -> Result<Answer, String> {
              its 2-fold cover is a twin: two copies of W with that edge crossed between them, {} \
              rooms against W's {}, every room keeping its rotation; forgetting the copy maps each \
              (room, entry door) state onto one of W's with the same degree, door by door, so \
-             every walk meets the same degrees in both (partition refinement on both worlds: the \
-             starts share a class, of {} in all)",
+             every walk meets the same degrees in both{checked}",
             far.vertex,
             far.port,
             twin.n(),
             world.n(),
-            r.classes()
         ),
         twin: Some(twin),
         search: None,
         twin_free: false,
     })
 }
+
+/// States up to which a 2-fold cover is also checked by refinement.
+const CHECK_STATES: usize = 200_000;
 
 /// Runs a built-in robot; `Ok(crossings)` when its map is right.
 fn maps(world: &World, name: &str, max_crossings: u64) -> Result<u64, String> {
