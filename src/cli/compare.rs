@@ -27,6 +27,12 @@ pub struct CompareArgs {
     /// Stop each run after this many crossings.
     #[arg(long)]
     pub max_crossings: Option<u64>,
+    /// Run one algorithm (a single --algo) on SCENARIO and, beside it, on
+    /// this second world, such as a twin written by `clew mappable
+    /// --twin-out`: where the robot cannot tell them apart, both sides take
+    /// the same actions and sense the same things, step by step.
+    #[arg(long, value_name = "WORLD.ron")]
+    pub beside: Option<PathBuf>,
     #[command(flatten)]
     pub save: super::step::SaveArgs,
 }
@@ -65,10 +71,34 @@ pub fn choices(algos: &[String], lengths: &[u32]) -> Result<[Choice; 2], String>
 }
 
 pub fn run(args: CompareArgs) -> CliResult {
-    let [ca, cb] = choices(&args.algo, &args.length).map_err(Failure::input)?;
+    let (ca, cb) = match &args.beside {
+        None => {
+            let [ca, cb] = choices(&args.algo, &args.length).map_err(Failure::input)?;
+            (ca, cb)
+        }
+        Some(_) => {
+            let [name] = args.algo.as_slice() else {
+                return Err(Failure::input(format!(
+                    "with --beside, give one algorithm (--algo A), it runs on both worlds; got {}",
+                    args.algo.len()
+                )));
+            };
+            let length = match args.length.as_slice() {
+                [] => None,
+                [l] => Some(*l),
+                _ => return Err(Failure::input("with --beside, give at most one --length")),
+            };
+            let c = Choice::new(name, length).map_err(Failure::input)?;
+            (c, c)
+        }
+    };
     need_terminal("clew compare")?;
     let scenario = clew::scenario::load(&args.scenario).map_err(Failure::input)?;
-    let side = |choice: Choice| {
+    let other = match &args.beside {
+        Some(path) => clew::scenario::load(path).map_err(Failure::input)?,
+        None => scenario.clone(),
+    };
+    let side = |choice: Choice, scenario: &clew::scenario::Scenario| {
         let live = clew::run::spawn(
             std::sync::Arc::clone(&scenario.world),
             choice,
@@ -86,7 +116,7 @@ pub fn run(args: CompareArgs) -> CliResult {
         args.save.apply(&mut app);
         app
     };
-    let mut compare = Compare::new(side(ca), side(cb));
+    let mut compare = Compare::new(side(ca, &scenario), side(cb, &other));
     clew::tui::run_in_terminal(&mut compare)
         .map_err(|e| super::step::stepper_failed("clew compare", &e))
 }
