@@ -27,6 +27,12 @@ fn twin_free_unknowns(worlds: &[World], o: Oracle) -> usize {
         let a = decide(w, o, Limits::default()).unwrap();
         if a.verdict == Verdict::Unknown {
             assert!(a.twin_free, "{o:?} {:?}: {}", w.to_ports(), a.reason);
+            if o == Oracle::Marker {
+                // The hand-over to fixed-marker cannot help: a fixed marker
+                // has a twin there.
+                let fixed = decide(w, Oracle::FixedMarker, Limits::default()).unwrap();
+                assert_eq!(fixed.verdict, Verdict::No, "{:?}", w.to_ports());
+            }
             eprintln!(
                 "  unknown, twin-free: {:?} start {} port {}",
                 w.to_ports(),

@@ -28,13 +28,15 @@
 //!   doubtful door ([`super::frame`]'s `learn`), comes the first way again
 //!   and walks them. When nothing more is learnt it defers e again, going
 //!   from v0 to v_k through S. It never guesses: if every edge of U is
-//!   deferred in the thorough pass too, the run stops with `Halt::Cannot`.
-//!   Measured probes go at most two crossings past S, so this is no proof
-//!   that it finishes wherever some walk could tell. On clew's random
-//!   worlds it gives up only where `clew mappable --oracle fixed-marker`
-//!   finds a twin, so that no robot could finish; among the planar
-//!   embeddings with 6 vertices, rooted everywhere, it gives up once where
-//!   no twin exists (the automaton is minimal; docs/results.md).
+//!   deferred in the thorough pass too, a last pass asks again with probes
+//!   up to three crossings past S (only runs that stopped before ever get
+//!   there, so every other run is unchanged); if every edge is deferred in
+//!   that pass too, the run stops with `Halt::Cannot`.
+//!   Measured probes go at most three crossings past S, so this is no proof
+//!   that it finishes wherever some walk could tell. On clew's random,
+//!   enumerated and planar test worlds it gives up only where `clew
+//!   mappable --oracle fixed-marker` finds a twin, so that no robot could
+//!   finish (docs/results.md, "What each oracle can map").
 //!
 //! All rejected: v_u is new. Probes and the ways of a thorough question
 //! are `validate`, like the test path; the way back from a deferred e is
@@ -42,12 +44,15 @@
 
 use super::fixed_epsilon::{hypotheses, retrace_from, test_path};
 use super::frame::{Doors, Measured, Memory};
-use super::nav::{Arrival, greedy_thorough_from};
+use super::nav::{Arrival, DEEPEST, greedy_thorough_from};
 use super::search::Search;
 use super::{Door, Map, Params, Pose};
 use crate::body::{Halt, Robot};
 use crate::event::{Case, Event, Half, Intent};
 use std::collections::HashMap;
+
+/// How many crossings past S the probes of the last level go.
+const DEEP_PROBES: usize = 3;
 
 pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
     let map = Map::new(robot.degree());
@@ -69,8 +74,11 @@ fn go_on(robot: &mut Robot, map: Map, pose: Pose) -> Result<Map, Halt> {
     let mut measured = Measured::default();
     // A hypothesis refuted for e stays refuted when e is tried again.
     let mut refuted: HashMap<Half, Vec<Half>> = HashMap::new();
-    greedy_thorough_from(robot, map, pose, |robot, map, e, thorough| {
-        let measured = thorough.then_some(&mut measured);
+    greedy_thorough_from(robot, map, pose, |robot, map, e, level| {
+        // Level 1 probes one or two crossings past S; the last level, met
+        // only where the robot would otherwise stop, goes deeper.
+        measured.deepest = if level >= DEEPEST { DEEP_PROBES } else { 2 };
+        let measured = (level > 0).then_some(&mut measured);
         let refuted = refuted.entry(e).or_default();
         validate(robot, map, &mut search, (e, refuted), measured)
     })

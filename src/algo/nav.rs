@@ -102,7 +102,7 @@ pub(super) fn greedy<A: Into<Arrival>>(
     map: Map,
     mut arrive: impl FnMut(&mut Robot, &mut Map, Half) -> Result<A, Halt>,
 ) -> Result<Map, Halt> {
-    explore(robot, map, false, |robot, map, e, _| arrive(robot, map, e))
+    explore(robot, map, |robot, map, e, _| arrive(robot, map, e))
 }
 
 /// How GREEDY ended.
@@ -129,59 +129,64 @@ pub(super) fn greedy_or_stuck<A: Into<Arrival>>(
     map: Map,
     mut arrive: impl FnMut(&mut Robot, &mut Map, Half) -> Result<A, Halt>,
 ) -> Result<Explored, Halt> {
-    explore_from(robot, map, Pose::start(), false, |robot, map, e, _| {
+    explore_from(robot, map, Pose::start(), 0, |robot, map, e, _| {
         arrive(robot, map, e)
     })
 }
 
 /// GREEDY for a robot that can try harder, going on from S and a pose the
 /// robot knows: once every edge of U is deferred with S unchanged, each is
-/// tried again `thorough`ly (the robot may spend more to tell); only if
-/// every one is deferred again does the run stop with `Halt::Cannot`.
+/// tried again with more effort (`arrive` gets the level: 0, then 1, then
+/// [`DEEPEST`]; the robot may spend more to tell); only if every one is
+/// deferred at the last level does the run stop with `Halt::Cannot`. The
+/// level falls back to 0 at the next augmentation.
 pub(super) fn greedy_thorough_from<A: Into<Arrival>>(
     robot: &mut Robot,
     map: Map,
     pose: Pose,
-    arrive: impl FnMut(&mut Robot, &mut Map, Half, bool) -> Result<A, Halt>,
+    arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
 ) -> Result<Map, Halt> {
-    match explore_from(robot, map, pose, true, arrive)? {
+    match explore_from(robot, map, pose, DEEPEST, arrive)? {
         Explored::Done(map) => Ok(map),
         Explored::Stuck { map, .. } => Err(stuck(&map)),
     }
 }
 
-/// The loop of GREEDY; a `second` thorough pass only for a robot that can
-/// do more when asked to.
+/// The last level of effort of [`greedy_thorough_from`].
+pub(super) const DEEPEST: u8 = 2;
+
+/// The loop of GREEDY, with no further levels of effort.
 fn explore<A: Into<Arrival>>(
     robot: &mut Robot,
     map: Map,
-    second: bool,
-    arrive: impl FnMut(&mut Robot, &mut Map, Half, bool) -> Result<A, Halt>,
+    arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
 ) -> Result<Map, Halt> {
-    match explore_from(robot, map, Pose::start(), second, arrive)? {
+    match explore_from(robot, map, Pose::start(), 0, arrive)? {
         Explored::Done(map) => Ok(map),
         Explored::Stuck { map, .. } => Err(stuck(&map)),
     }
 }
 
+/// The loop of GREEDY; levels of effort above 0, up to `deepest`, only
+/// for a robot that can do more when asked to.
 fn explore_from<A: Into<Arrival>>(
     robot: &mut Robot,
     mut map: Map,
     mut pose: Pose,
-    second: bool,
-    mut arrive: impl FnMut(&mut Robot, &mut Map, Half, bool) -> Result<A, Halt>,
+    deepest: u8,
+    mut arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
 ) -> Result<Explored, Halt> {
     let mut search = Search::new();
-    let (mut deferred, mut thorough) = (Vec::new(), false);
+    let (mut deferred, mut thorough) = (Vec::new(), 0u8);
     loop {
         let Some(e) = search.closest_open_but(&map, pose.at, &deferred) else {
             if map.u_is_empty() {
                 break;
             }
-            if thorough || !second {
+            if thorough >= deepest {
                 return Ok(Explored::Stuck { map, pose });
             }
-            thorough = true;
+            thorough += 1;
             deferred.clear();
             continue;
         };
@@ -193,7 +198,7 @@ fn explore_from<A: Into<Arrival>>(
             Arrival::Known(p) => {
                 pose = p;
                 deferred.clear();
-                thorough = false;
+                thorough = 0;
             }
             Arrival::Deferred(p) => {
                 pose = p;

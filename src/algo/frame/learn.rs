@@ -9,7 +9,9 @@
 //! The probes, in order: for each vertex s of S with a door in U, s taken
 //! by distance from `at` then map number, the path of S from `at` to s as
 //! `wanted` reads it, then each door of s in U, in order; then (if those
-//! tell nothing) the same, one door further (any door but the way back).
+//! tell nothing) the same, one door further (any door but the way back),
+//! and so on up to [`Measured::deepest`] crossings past S (two, or more at
+//! the last level of effort, where the robot would otherwise stop).
 //! Each is measured from every door left; the robot stops at the first on
 //! which `wanted` and another door sense differently. What a probe senses
 //! from a door of `at` is a fact of the world, so it is measured once per
@@ -24,8 +26,21 @@ use std::collections::HashMap;
 /// What probes sensed, walked from `at` where the robot knew its frame:
 /// (the map door left by, the relative doors after it) to what was sensed.
 /// Keyed by the walk itself, so a probe read in two frames is walked once.
-#[derive(Debug, Default)]
-pub(in crate::algo) struct Measured(HashMap<(usize, Vec<usize>), Sensed>);
+#[derive(Debug)]
+pub(in crate::algo) struct Measured {
+    seen: HashMap<(usize, Vec<usize>), Sensed>,
+    /// The most crossings past S a probe goes (2 unless asked for more).
+    pub deepest: usize,
+}
+
+impl Default for Measured {
+    fn default() -> Measured {
+        Measured {
+            seen: HashMap::new(),
+            deepest: 2,
+        }
+    }
+}
 
 impl Doors<'_> {
     /// Measures probes into U from every door of `xs` until one tells
@@ -41,7 +56,7 @@ impl Doors<'_> {
     ) -> Result<bool, Halt> {
         debug_assert_eq!(pose.at, self.at, "learn: the robot is not at `at`");
         let d = self.map.degree(self.at);
-        for beyond in 1..=2 {
+        for beyond in 1..=measured.deepest {
             for trail in self.probes_into_u(wanted, beyond) {
                 if memory.learnt.iter().any(|p| p.trail == trail) {
                     continue;
@@ -49,14 +64,14 @@ impl Doors<'_> {
                 let mut by = Vec::with_capacity(xs.len());
                 for &x in xs {
                     let key = ((x + trail[0]) % d, trail[1..].to_vec());
-                    if let Some(seen) = measured.0.get(&key) {
+                    if let Some(seen) = measured.seen.get(&key) {
                         by.push((x, seen.clone()));
                         continue;
                     }
                     let turn = (pose.ref_door + d - x) % d;
                     let seen = self.probe(robot, &trail, turn)?;
                     pose.ref_door = (x + trail[0]) % d;
-                    measured.0.insert(key, seen.clone());
+                    measured.seen.insert(key, seen.clone());
                     by.push((x, seen));
                 }
                 let own = &by
@@ -100,11 +115,15 @@ impl Doors<'_> {
             for c in map.open_doors(s) {
                 let mut trail = doors.clone();
                 trail.push((c + ds - r) % ds);
-                if beyond == 1 {
-                    trails.push(trail);
-                } else {
-                    trails.extend((1..widest).map(|j| [trail.as_slice(), &[j]].concat()));
+                // Then `beyond - 1` doors more, each any door but the way back.
+                let mut level = vec![trail];
+                for _ in 1..beyond {
+                    level = level
+                        .iter()
+                        .flat_map(|t| (1..widest).map(move |j| [t.as_slice(), &[j]].concat()))
+                        .collect();
                 }
+                trails.extend(level);
             }
         }
         trails
