@@ -41,6 +41,9 @@ pub struct MappableArgs {
     /// Partial worlds the twin search may build.
     #[arg(long, value_name = "N", default_value_t = mappable::twin::BOUND)]
     bound: u64,
+    /// Crossings a built-in robot may take to back a "yes" (a marker).
+    #[arg(long, value_name = "N", default_value_t = Limits::default().max_crossings)]
+    max_crossings: u64,
 }
 
 #[derive(serde::Serialize)]
@@ -86,7 +89,7 @@ pub fn run(args: MappableArgs) -> CliResult {
     let (name, world) = super::distinguish::load(&args.scenario)?;
     let limits = Limits {
         bound: args.bound,
-        ..Limits::default()
+        max_crossings: args.max_crossings,
     };
     let answer = mappable::decide(&world, kind, limits).map_err(Failure::input)?;
     let scenario = mappable::twin_scenario(&name, &args.oracle, &answer);

@@ -308,13 +308,15 @@ fn no_twin(world: &World, oracle: Oracle, why: String, limits: Limits) -> (Verdi
             Err(e) => stops.push(e),
         }
     }
+    let tail = if stops.iter().any(|s| s.contains("--max-crossings")) {
+        "; a larger --max-crossings may let it finish"
+    } else {
+        ", so whether a robot with this oracle can know when it has seen enough is not \
+         settled here"
+    };
     (
         Verdict::Unknown,
-        format!(
-            "{why}; but {}, so whether a robot with this oracle can know when it has seen \
-             enough is not settled here",
-            stops.join(", and ")
-        ),
+        format!("{why}; but {}{tail}", stops.join(", and ")),
     )
 }
 
