@@ -21,9 +21,6 @@ use crate::world::World;
 /// One pairing of a group: (port, port) joins, a port being (room, port).
 type Joins = Vec<((usize, usize), (usize, usize))>;
 
-/// The default bound on candidates.
-pub const BOUND: u64 = 100_000;
-
 /// One group of doors whose pairing may change: two rooms' doors toward
 /// each other (a bijection), or one room's loop doors (a perfect matching).
 enum Group {
