@@ -87,8 +87,10 @@ pub fn search(
     if world.m() > MAX_EDGES {
         return Search::TooLarge;
     }
+    // The fibre argument says the room counts are whole numbers; if they
+    // were not, claim nothing.
     let Some(mut st) = State::new(q, bound) else {
-        return Search::Exhausted {
+        return Search::Stopped {
             nodes: 0,
             leaves: 0,
         };
