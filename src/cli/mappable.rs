@@ -18,9 +18,12 @@ that is not isomorphic to it, so whatever map a robot returns is wrong for one o
 world). \"unknown\": the twin search reached its bound (--bound, counted in partial worlds), or no \
 twin exists but no built-in robot of the oracle finishes.\n\n\
 For none, every world with a cycle has a 2-fold cover as its twin, and a tree is mappable. For a \
-marker, twins are built from the minimal (room, entry door) automaton: every twin maps onto it and \
-has the world's size, so a search that runs to its end is complete. The exit code is 0 whatever \
-the verdict, 2 for bad input.";
+fixed marker, twins are built from the minimal (room, entry door) automaton: every twin maps onto \
+it and has the world's size, so a search that runs to its end is complete. For a movable marker, a \
+twin has the world's rooms and, around each, its neighbours in order, so only the doors of parallel \
+corridors and of several self-loops can be paired otherwise; each such re-pairing is checked by \
+refinement on (room, entry door, marker) states. The exit code is 0 whatever the verdict, 2 for \
+bad input.";
 
 #[derive(Args, Debug)]
 pub struct MappableArgs {
