@@ -57,8 +57,8 @@ use crate::event::{Event, Half, Intent};
 pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
     let map = Map::new(robot.degree());
     let mut search = Search::new();
-    let explored = greedy_or_stuck(robot, map, |robot, map, e| {
-        validate(robot, map, &mut search, e)
+    let explored = greedy_or_stuck(robot, map, |robot, map, e, level| {
+        validate(robot, map, &mut search, e, level)
     })?;
     let (map, mut pose) = match explored {
         Explored::Done(map) => return Ok(map),
@@ -82,6 +82,7 @@ fn validate(
     map: &mut Map,
     search: &mut Search,
     e: Half,
+    level: u8,
 ) -> Result<Arrival, Halt> {
     let mut left: Vec<bool> = (0..map.n()).map(|v| map.has_open(v)).collect();
     let of = left.iter().filter(|&&c| c).count() as u32;
@@ -99,7 +100,7 @@ fn validate(
         robot.marker_here()
     })? {
         robot.note(Event::Confirm)?;
-        let Some((c, fetch)) = back_link(robot, map, search, &mut pose, e)? else {
+        let Some((c, fetch)) = back_link(robot, map, search, &mut pose, e, level)? else {
             robot.note(Event::Defer { e })?;
             search.go_to(robot, map, &mut pose, v_k, Intent::Validate)?;
             robot.take_marker()?;
@@ -130,6 +131,7 @@ fn back_link(
     search: &mut Search,
     pose: &mut Pose,
     e: Half,
+    level: u8,
 ) -> Result<Option<(usize, bool)>, Halt> {
     let (y, v_k) = (pose.at, e.v as usize);
     let doors: Vec<usize> = map.open_doors(y).collect();
@@ -189,6 +191,74 @@ fn back_link(
         [] => Err(Halt::Misuse(format!(
             "no door of v{y} in U leads back to v{v_k}"
         ))),
+        // Met only where the robot would otherwise be stuck.
+        _ if level >= 1 => {
+            moved_marker(robot, map, search, pose, e, left).map(|c| c.map(|c| (c, true)))
+        }
         _ => Ok(None),
     }
+}
+
+/// The landers still alike from v_k with the marker there: with the marker
+/// put down at another vertex z of S (each in turn, by map number), the
+/// rooms around v_k may look different from the doors left. The robot,
+/// at y, carries the marker from v_k to z, crosses each door left and asks
+/// again, then brings the marker back to v_k; the door that is e's far end
+/// when the answer is one, `None` when every z leaves several.
+fn moved_marker(
+    robot: &mut Robot,
+    map: &Map,
+    search: &mut Search,
+    pose: &mut Pose,
+    e: Half,
+    mut left: Vec<usize>,
+) -> Result<Option<usize>, Halt> {
+    let (y, v_k, a) = (pose.at, e.v as usize, e.door as usize);
+    for z in (0..map.n()).filter(|&z| z != v_k) {
+        search.go_to(robot, map, pose, v_k, Intent::Validate)?;
+        robot.take_marker()?;
+        search.go_to(robot, map, pose, z, Intent::Validate)?;
+        robot.place_marker()?;
+        search.go_to(robot, map, pose, y, Intent::Validate)?;
+        let (mut still, mut found) = (Vec::new(), None);
+        for &c in &left {
+            robot.go(pose.relative(map, c), Intent::Validate)?;
+            let xs = map.open_doors(v_k).chain([a]);
+            let mut xs = xs.filter(|&x| y != v_k || x != c).collect();
+            let doors = Doors {
+                map,
+                at: v_k,
+                marker: z,
+                via: Some((a, y)),
+            };
+            let mut memory = Memory::default();
+            let (verdict, back) = doors.identify(robot, &mut xs, a, 0, &mut memory)?;
+            robot.go(back, Intent::Validate)?;
+            *pose = Pose { at: y, ref_door: c };
+            match verdict {
+                Some(true) => {
+                    found = Some(c);
+                    break;
+                }
+                Some(false) => {}
+                None => still.push(c),
+            }
+        }
+        search.go_to(robot, map, pose, z, Intent::Validate)?;
+        robot.take_marker()?;
+        search.go_to(robot, map, pose, v_k, Intent::Validate)?;
+        robot.place_marker()?;
+        search.go_to(robot, map, pose, y, Intent::Validate)?;
+        if let Some(c) = found.or(if still.len() == 1 {
+            Some(still[0])
+        } else {
+            None
+        }) {
+            return Ok(Some(c));
+        }
+        if !still.is_empty() {
+            left = still;
+        }
+    }
+    Ok(None)
 }

@@ -122,16 +122,16 @@ pub(super) fn stuck(map: &Map) -> Halt {
     ))
 }
 
-/// [`greedy`], handing back S and the pose where it would stop with
-/// `Halt::Cannot`, so that the robot can try another way.
+/// [`greedy`] with one more level of effort (`arrive` gets the level, 0
+/// or 1, as in [`greedy_thorough_from`]), handing back S and the pose
+/// where it would stop with `Halt::Cannot`, so that the robot can try
+/// another way.
 pub(super) fn greedy_or_stuck<A: Into<Arrival>>(
     robot: &mut Robot,
     map: Map,
-    mut arrive: impl FnMut(&mut Robot, &mut Map, Half) -> Result<A, Halt>,
+    arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
 ) -> Result<Explored, Halt> {
-    explore_from(robot, map, Pose::start(), 0, |robot, map, e, _| {
-        arrive(robot, map, e)
-    })
+    explore_from(robot, map, Pose::start(), 1, arrive)
 }
 
 /// GREEDY for a robot that can try harder, going on from S and a pose the
