@@ -34,7 +34,12 @@
 //!    puts e back in U and takes the closest edge not deferred; e is tried
 //!    again after the next augmentation. Otherwise loop augmentation, and
 //!    the robot fetches the marker from v_k.
-//! 4. If every edge of U is deferred with S unchanged, a movable marker can
+//! 4. If every edge of U is deferred with S unchanged, each is tried once
+//!    more, and where arrivals still look alike from v_k the robot moves
+//!    the marker to each other vertex z of S in turn (by map number) and
+//!    asks again with the marker at z: rooms around v_k that looked alike
+//!    may not with the marker elsewhere. It then brings the marker back to
+//!    v_k. If every edge is deferred in that pass too, a movable marker can
 //!    still do what a fixed one does: the robot carries it to v0 through S
 //!    (`travel`), puts it down and goes on from S as `fixed-marker`, with
 //!    that robot's thorough questions. Only if that stops too does the run
