@@ -81,6 +81,8 @@ fn rooted_multigraphs_counts() {
                 worlds.len()
             );
             assert_eq!(unknown, twin_free_unknowns(&worlds, o), "({n}, {m}) {o:?}");
+            // The goal, met: no "unknown" at these sizes.
+            assert_eq!(unknown, 0, "({n}, {m}) {o:?}");
         }
         // Dudek et al.: a movable marker maps every simple graph.
         assert_eq!(tally(&simple, Oracle::Marker)[0], simple.len());
@@ -158,6 +160,7 @@ fn planar_simple_graphs_counts() {
                 twin_free_unknowns(&worlds, o),
                 "planar n = {n} {o:?}"
             );
+            assert_eq!(unknown, 0, "planar n = {n} {o:?}");
             if o == Oracle::Marker {
                 assert_eq!(no, 0, "a movable marker maps every simple graph");
             }
