@@ -32,9 +32,21 @@
 //!    v_k (only on worlds with two doors of one vertex to one neighbour):
 //!    the robot does not guess but defers e. It fetches the marker from v_k,
 //!    puts e back in U and takes the closest edge not deferred; e is tried
-//!    again after the next augmentation. If every edge of U is deferred
-//!    with S unchanged, the run stops with `Halt::Cannot`.
-//!    Otherwise loop augmentation, and the robot fetches the marker from v_k.
+//!    again after the next augmentation. Otherwise loop augmentation, and
+//!    the robot fetches the marker from v_k.
+//! 4. If every edge of U is deferred with S unchanged, each is tried once
+//!    more, and where arrivals still look alike from v_k the robot moves
+//!    the marker to each other vertex z of S in turn (by map number) and
+//!    asks again with the marker at z: rooms around v_k that looked alike
+//!    may not with the marker elsewhere. It then brings the marker back to
+//!    v_k. If every edge is deferred in that pass too, a movable marker can
+//!    still do what a fixed one does: the robot carries it to v0 through S
+//!    (`travel`), puts it down and goes on from S as `fixed-marker`, with
+//!    that robot's thorough questions. Only if that stops too does the run
+//!    stop with `Halt::Cannot`. Runs that never get stuck are unchanged.
+//!    (`clew mappable --oracle marker` says whether any robot could finish
+//!    where it stops: at the sizes tested it stops only on worlds with a
+//!    twin, or with none but where neither robot finds the telling walk.)
 //!
 //! Intents: every crossing of steps 1 and 2 is `validate`, the way back to
 //! v_u after a fruitless tour `retrace`.
@@ -42,7 +54,7 @@
 use super::candidates::Candidates;
 use super::frame::{Doors, Memory};
 use super::movable_epsilon::{non_loop, tour};
-use super::nav::{Arrival, greedy};
+use super::nav::{Arrival, Explored, greedy_or_stuck};
 use super::search::Search;
 use super::{Map, Params, Pose};
 use crate::body::{Halt, Robot};
@@ -52,8 +64,23 @@ pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
     let map = Map::new(robot.degree());
     let mut search = Search::new();
     let mut candidates = Candidates::new();
-    greedy(robot, map, |robot, map, e| {
-        validate(robot, map, &mut search, &mut candidates, e)
+    let explored = greedy_or_stuck(robot, map, |robot, map, e, level| {
+        validate(robot, map, &mut search, &mut candidates, e, level)
+    })?;
+    let (map, mut pose) = match explored {
+        Explored::Done(map) => return Ok(map),
+        Explored::Stuck { map, pose } => (map, pose),
+    };
+    // Stuck, the marker in hand: a movable marker can do what a fixed one
+    // does. Carry it to v0 through S, put it down, and go on from S as
+    // `fixed-marker` does, with its deeper questions (probes into U from
+    // v0); it stops only where that robot stops too.
+    search.go_to(robot, &map, &mut pose, 0, Intent::Travel)?;
+    super::fixed_marker::go_on_placed(robot, map, pose).map_err(|h| match h {
+        Halt::Cannot(why) => Halt::Cannot(format!(
+            "{why} (tried as a movable marker, then with the marker left at the start)"
+        )),
+        other => other,
     })
 }
 
@@ -63,6 +90,7 @@ fn validate(
     search: &mut Search,
     candidates: &mut Candidates,
     e: Half,
+    level: u8,
 ) -> Result<Arrival, Halt> {
     let of = candidates.fill(map, |_| true);
     if of == 0 {
@@ -85,7 +113,7 @@ fn validate(
         |robot| robot.marker_here(),
     )? {
         robot.note(Event::Confirm)?;
-        let Some((c, fetch)) = back_link(robot, map, search, &mut pose, e)? else {
+        let Some((c, fetch)) = back_link(robot, map, search, &mut pose, e, level)? else {
             robot.note(Event::Defer { e })?;
             search.go_to(robot, map, &mut pose, v_k, Intent::Validate)?;
             robot.take_marker()?;
@@ -116,6 +144,7 @@ fn back_link(
     search: &mut Search,
     pose: &mut Pose,
     e: Half,
+    level: u8,
 ) -> Result<Option<(usize, bool)>, Halt> {
     let (y, v_k) = (pose.at, e.v as usize);
     let doors: Vec<usize> = map.open_doors(y).collect();
@@ -175,6 +204,74 @@ fn back_link(
         [] => Err(Halt::Misuse(format!(
             "no door of v{y} in U leads back to v{v_k}"
         ))),
+        // Met only where the robot would otherwise be stuck.
+        _ if level >= 1 => {
+            moved_marker(robot, map, search, pose, e, left).map(|c| c.map(|c| (c, true)))
+        }
         _ => Ok(None),
     }
+}
+
+/// The landers still alike from v_k with the marker there: with the marker
+/// put down at another vertex z of S (each in turn, by map number), the
+/// rooms around v_k may look different from the doors left. The robot,
+/// at y, carries the marker from v_k to z, crosses each door left and asks
+/// again, then brings the marker back to v_k; the door that is e's far end
+/// when the answer is one, `None` when every z leaves several.
+fn moved_marker(
+    robot: &mut Robot,
+    map: &Map,
+    search: &mut Search,
+    pose: &mut Pose,
+    e: Half,
+    mut left: Vec<usize>,
+) -> Result<Option<usize>, Halt> {
+    let (y, v_k, a) = (pose.at, e.v as usize, e.door as usize);
+    for z in (0..map.n()).filter(|&z| z != v_k) {
+        search.go_to(robot, map, pose, v_k, Intent::Validate)?;
+        robot.take_marker()?;
+        search.go_to(robot, map, pose, z, Intent::Validate)?;
+        robot.place_marker()?;
+        search.go_to(robot, map, pose, y, Intent::Validate)?;
+        let (mut still, mut found) = (Vec::new(), None);
+        for &c in &left {
+            robot.go(pose.relative(map, c), Intent::Validate)?;
+            let xs = map.open_doors(v_k).chain([a]);
+            let mut xs = xs.filter(|&x| y != v_k || x != c).collect();
+            let doors = Doors {
+                map,
+                at: v_k,
+                marker: z,
+                via: Some((a, y)),
+            };
+            let mut memory = Memory::default();
+            let (verdict, back) = doors.identify(robot, &mut xs, a, 0, &mut memory)?;
+            robot.go(back, Intent::Validate)?;
+            *pose = Pose { at: y, ref_door: c };
+            match verdict {
+                Some(true) => {
+                    found = Some(c);
+                    break;
+                }
+                Some(false) => {}
+                None => still.push(c),
+            }
+        }
+        search.go_to(robot, map, pose, z, Intent::Validate)?;
+        robot.take_marker()?;
+        search.go_to(robot, map, pose, v_k, Intent::Validate)?;
+        robot.place_marker()?;
+        search.go_to(robot, map, pose, y, Intent::Validate)?;
+        if let Some(c) = found.or(if still.len() == 1 {
+            Some(still[0])
+        } else {
+            None
+        }) {
+            return Ok(Some(c));
+        }
+        if !still.is_empty() {
+            left = still;
+        }
+    }
+    Ok(None)
 }

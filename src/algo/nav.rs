@@ -102,44 +102,91 @@ pub(super) fn greedy<A: Into<Arrival>>(
     map: Map,
     mut arrive: impl FnMut(&mut Robot, &mut Map, Half) -> Result<A, Halt>,
 ) -> Result<Map, Halt> {
-    explore(robot, map, false, |robot, map, e, _| arrive(robot, map, e))
+    explore(robot, map, |robot, map, e, _| arrive(robot, map, e))
 }
 
-/// GREEDY for a robot that can try harder: once every edge of U is
-/// deferred with S unchanged, each is tried again `thorough`ly (the robot
-/// may spend more to tell); only if every one is deferred again does the
-/// run stop with `Halt::Cannot`.
-pub(super) fn greedy_thorough<A: Into<Arrival>>(
+/// How GREEDY ended.
+pub(super) enum Explored {
+    /// U is empty: the map.
+    Done(Map),
+    /// Every edge of U was deferred with S unchanged (in the thorough pass
+    /// too, for a robot that has one): S so far and where the robot stands.
+    Stuck { map: Map, pose: Pose },
+}
+
+/// The words of a stop where nothing more can be learnt.
+pub(super) fn stuck(map: &Map) -> Halt {
+    Halt::Cannot(format!(
+        "every door left in U ({}) was put back: from what the robot can sense, it cannot tell where any of them leads",
+        map.u_len()
+    ))
+}
+
+/// [`greedy`] with one more level of effort (`arrive` gets the level, 0
+/// or 1, as in [`greedy_thorough_from`]), handing back S and the pose
+/// where it would stop with `Halt::Cannot`, so that the robot can try
+/// another way.
+pub(super) fn greedy_or_stuck<A: Into<Arrival>>(
     robot: &mut Robot,
     map: Map,
-    arrive: impl FnMut(&mut Robot, &mut Map, Half, bool) -> Result<A, Halt>,
-) -> Result<Map, Halt> {
-    explore(robot, map, true, arrive)
+    arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
+) -> Result<Explored, Halt> {
+    explore_from(robot, map, Pose::start(), 1, arrive)
 }
 
-/// The loop of GREEDY; a `second` thorough pass only for a robot that can
-/// do more when asked to.
+/// GREEDY for a robot that can try harder, going on from S and a pose the
+/// robot knows: once every edge of U is deferred with S unchanged, each is
+/// tried again with more effort (`arrive` gets the level: 0, then 1, then
+/// [`DEEPEST`]; the robot may spend more to tell); only if every one is
+/// deferred at the last level does the run stop with `Halt::Cannot`. The
+/// level falls back to 0 at the next augmentation.
+pub(super) fn greedy_thorough_from<A: Into<Arrival>>(
+    robot: &mut Robot,
+    map: Map,
+    pose: Pose,
+    arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
+) -> Result<Map, Halt> {
+    match explore_from(robot, map, pose, DEEPEST, arrive)? {
+        Explored::Done(map) => Ok(map),
+        Explored::Stuck { map, .. } => Err(stuck(&map)),
+    }
+}
+
+/// The last level of effort of [`greedy_thorough_from`].
+pub(super) const DEEPEST: u8 = 2;
+
+/// The loop of GREEDY, with no further levels of effort.
 fn explore<A: Into<Arrival>>(
     robot: &mut Robot,
-    mut map: Map,
-    second: bool,
-    mut arrive: impl FnMut(&mut Robot, &mut Map, Half, bool) -> Result<A, Halt>,
+    map: Map,
+    arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
 ) -> Result<Map, Halt> {
-    let mut pose = Pose::start();
+    match explore_from(robot, map, Pose::start(), 0, arrive)? {
+        Explored::Done(map) => Ok(map),
+        Explored::Stuck { map, .. } => Err(stuck(&map)),
+    }
+}
+
+/// The loop of GREEDY; levels of effort above 0, up to `deepest`, only
+/// for a robot that can do more when asked to.
+fn explore_from<A: Into<Arrival>>(
+    robot: &mut Robot,
+    mut map: Map,
+    mut pose: Pose,
+    deepest: u8,
+    mut arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
+) -> Result<Explored, Halt> {
     let mut search = Search::new();
-    let (mut deferred, mut thorough) = (Vec::new(), false);
+    let (mut deferred, mut thorough) = (Vec::new(), 0u8);
     loop {
         let Some(e) = search.closest_open_but(&map, pose.at, &deferred) else {
             if map.u_is_empty() {
                 break;
             }
-            if thorough || !second {
-                return Err(Halt::Cannot(format!(
-                    "every door left in U ({}) was put back: from what the robot can sense, it cannot tell where any of them leads",
-                    map.u_len()
-                )));
+            if thorough >= deepest {
+                return Ok(Explored::Stuck { map, pose });
             }
-            thorough = true;
+            thorough += 1;
             deferred.clear();
             continue;
         };
@@ -151,7 +198,7 @@ fn explore<A: Into<Arrival>>(
             Arrival::Known(p) => {
                 pose = p;
                 deferred.clear();
-                thorough = false;
+                thorough = 0;
             }
             Arrival::Deferred(p) => {
                 pose = p;
@@ -161,5 +208,5 @@ fn explore<A: Into<Arrival>>(
         }
     }
     robot.note(Event::Done)?;
-    Ok(map)
+    Ok(Explored::Done(map))
 }

@@ -28,6 +28,12 @@ pub struct CompareArgs {
     /// Stop each run after this many crossings.
     #[arg(long)]
     pub max_crossings: Option<u64>,
+    /// Run one algorithm (a single --algo) on SCENARIO and, beside it, on
+    /// this second world, such as a twin written by `clew mappable
+    /// --twin-out`: where the robot cannot tell them apart, both sides take
+    /// the same actions and sense the same things, step by step.
+    #[arg(long, value_name = "WORLD.ron")]
+    pub beside: Option<PathBuf>,
     #[command(flatten)]
     pub save: super::step::SaveArgs,
     /// With --robot CMD, one --algo runs beside the robot.
@@ -69,6 +75,11 @@ pub fn choices(algos: &[String], lengths: &[u32]) -> Result<[Choice; 2], String>
 }
 
 pub fn run(args: CompareArgs) -> CliResult {
+    if args.beside.is_some() && args.robot.robot.is_some() {
+        return Err(Failure::input(
+            "--beside runs one built-in algorithm on two worlds; it takes no --robot",
+        ));
+    }
     let robot = if args.robot.robot.is_some() {
         let [algo] = args.algo.as_slice() else {
             return Err(Failure::input(format!(
@@ -101,11 +112,26 @@ pub fn run(args: CompareArgs) -> CliResult {
     } else {
         None
     };
-    let (ca, cb, remote) = match robot {
-        Some((ca, cr, remote)) => (ca, cr, Some(remote)),
-        None => {
+    let (ca, cb, remote) = match (robot, &args.beside) {
+        (Some((ca, cr, remote)), _) => (ca, cr, Some(remote)),
+        (None, None) => {
             let [ca, cb] = choices(&args.algo, &args.length).map_err(Failure::input)?;
             (ca, cb, None)
+        }
+        (None, Some(_)) => {
+            let [name] = args.algo.as_slice() else {
+                return Err(Failure::input(format!(
+                    "with --beside, give one algorithm (--algo A), it runs on both worlds; got {}",
+                    args.algo.len()
+                )));
+            };
+            let length = match args.length.as_slice() {
+                [] => None,
+                [l] => Some(*l),
+                _ => return Err(Failure::input("with --beside, give at most one --length")),
+            };
+            let c = Choice::new(name, length).map_err(Failure::input)?;
+            (c, c, None)
         }
     };
     need_terminal("clew compare")?;
@@ -113,7 +139,11 @@ pub fn run(args: CompareArgs) -> CliResult {
     if let Some(r) = &remote {
         r.fit_to(scenario.world.n(), scenario.world.m());
     }
-    let side = |choice: Choice| {
+    let other = match &args.beside {
+        Some(path) => clew::scenario::load(path).map_err(Failure::input)?,
+        None => scenario.clone(),
+    };
+    let side = |choice: Choice, scenario: &clew::scenario::Scenario| {
         let live = clew::run::spawn(
             std::sync::Arc::clone(&scenario.world),
             choice,
@@ -131,7 +161,7 @@ pub fn run(args: CompareArgs) -> CliResult {
         args.save.apply(&mut app);
         app
     };
-    let mut compare = Compare::new(side(ca), side(cb));
+    let mut compare = Compare::new(side(ca, &scenario), side(cb, &other));
     let result = clew::tui::run_in_terminal(&mut compare)
         .map_err(|e| super::step::stepper_failed("clew compare", &e));
     if let Some(remote) = remote {

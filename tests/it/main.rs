@@ -3,6 +3,7 @@
 
 mod algo_short_support;
 mod common;
+mod mappable_support;
 mod size;
 mod tmux;
 mod tui_common;
@@ -29,6 +30,10 @@ mod harden_cli;
 mod invariance;
 mod iso;
 mod map_layout;
+mod mappable_cli;
+mod mappable_enumerate;
+mod mappable_stepper;
+mod mappable_twins;
 mod mutation_fuzz;
 mod proptest_maps;
 mod readme;
