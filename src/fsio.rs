@@ -334,17 +334,7 @@ pub fn write_set(
     for (i, ((path, _), tmp)) in files.iter().zip(&temps).enumerate() {
         if let Err(e) = place(tmp, path, force) {
             cleanup(&temps[i..]);
-            let shown = crate::text::path(path);
-            return Err(if e.kind() == std::io::ErrorKind::AlreadyExists {
-                WriteError::unusable(format!(
-                    "{shown}: already exists; pass --force to overwrite it"
-                ))
-            } else {
-                WriteError {
-                    unusable: false,
-                    message: format!("{shown}: cannot write: {e}"),
-                }
-            });
+            return Err(placing_failed(path, &e));
         }
     }
     let targets: Vec<&Path> = files.iter().map(|(p, _)| *p).collect();
@@ -352,6 +342,70 @@ pub fn write_set(
         remove_stale(dir, &targets);
     }
     Ok(())
+}
+
+/// [`write_atomic`] for output too large to hold in memory: `write` fills
+/// the temporary file, which is then synced and renamed into place as one
+/// file of [`write_set`] would be. A failure of `write` leaves the target as
+/// it was.
+pub fn write_atomic_with(
+    path: &Path,
+    force: bool,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), WriteError> {
+    let dir = check_target(path, force).map_err(WriteError::unusable)?;
+    probe(dir, path).map_err(WriteError::unusable)?;
+    let tmp = temp_name(dir, path);
+    let written = (|| -> std::io::Result<()> {
+        std::fs::create_dir_all(dir)?;
+        let file = std::fs::File::create_new(&tmp)?;
+        let mut out = std::io::BufWriter::new(file);
+        write(&mut out)?;
+        out.into_inner().map_err(|e| e.into_error())?.sync_all()
+    })();
+    if let Err(e) = written {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(WriteError {
+            unusable: false,
+            message: format!("{}: cannot write: {e}", crate::text::path(path)),
+        });
+    }
+    if let Err(e) = place(&tmp, path, force) {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(placing_failed(path, &e));
+    }
+    remove_stale(dir, &[path]);
+    Ok(())
+}
+
+/// A scratch file beside `target`, named as clew's temporary files are, so
+/// that one a killed clew leaves behind is removed by a later write there
+/// ([`remove_stale`]). Its directory is made if missing.
+pub fn scratch_beside(target: &Path) -> std::io::Result<(PathBuf, std::fs::File)> {
+    let dir = match target.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    std::fs::create_dir_all(dir)?;
+    let path = temp_name(dir, target);
+    let file = std::fs::File::create_new(&path)?;
+    Ok((path, file))
+}
+
+/// Why a finished temporary file could not take `path`'s place: a file that
+/// appeared there meanwhile is bad input (kept), anything else a failure.
+fn placing_failed(path: &Path, e: &std::io::Error) -> WriteError {
+    let shown = crate::text::path(path);
+    if e.kind() == std::io::ErrorKind::AlreadyExists {
+        WriteError::unusable(format!(
+            "{shown}: already exists; pass --force to overwrite it"
+        ))
+    } else {
+        WriteError {
+            unusable: false,
+            message: format!("{shown}: cannot write: {e}"),
+        }
+    }
 }
 
 /// Renames `tmp` to `path`; without `force` never over an existing file.

@@ -91,10 +91,14 @@ pub fn run(args: RunArgs) -> CliResult {
             scale = scale as f64
         );
     }
-    // Only a recorded run keeps its events; otherwise memory stays flat.
-    let mut events = Vec::new();
-    let sink: &mut dyn Sink = match args.trace_out {
-        Some(_) => &mut events,
+    // A recorded run writes its events to disk as they come (trace::Recorder);
+    // otherwise nothing is kept. Memory stays flat either way.
+    let mut recorder = match &args.trace_out {
+        Some(out) => Some(clew::trace::Recorder::beside(out).map_err(Failure::input)?),
+        None => None,
+    };
+    let sink: &mut dyn Sink = match recorder.as_mut() {
+        Some(r) => r,
         None => &mut NullSink,
     };
     let outcome = clew::run::run(&scenario.world, &choice, args.max_crossings, sink);
@@ -102,16 +106,19 @@ pub fn run(args: RunArgs) -> CliResult {
     if let Some(remote) = &remote {
         args.robot.write_log(remote, args.force)?;
     }
-    if let Some(out) = &args.trace_out {
-        let trace = Trace::from_run(
+    if let (Some(out), Some(recorder)) = (&args.trace_out, recorder) {
+        let mut trace = Trace::from_run(
             &scenario.spec,
             &choice,
             args.max_crossings,
-            events,
+            Vec::new(),
             &outcome,
         );
-        let events = trace.events.len();
-        clew::trace::save_checked(out, &trace, args.force).map_err(Failure::write)?;
+        trace.summary = recorder.summary(&outcome);
+        let events = recorder.events();
+        recorder
+            .save(out, &trace, args.force)
+            .map_err(Failure::write)?;
         saved = Some((out, events));
     }
     if args.json {

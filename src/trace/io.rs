@@ -62,6 +62,26 @@ pub fn to_string(trace: &Trace) -> String {
     format!("{HEAD}{body}\n")
 }
 
+/// The trace text around its event lines, for a writer that streams them
+/// (`record`): everything up to and including `events: [`, and from the
+/// closing `],` on; with no events, the whole text and nothing. The same
+/// serialiser as [`to_string`], so the bytes agree.
+pub(super) fn header_and_footer(trace: &Trace, has_events: bool) -> (String, String) {
+    let empty = Trace {
+        events: Vec::new(),
+        ..trace.clone()
+    };
+    let text = to_string(&empty);
+    const EMPTY: &str = "    events: [],\n";
+    match (has_events, text.rfind(EMPTY)) {
+        (true, Some(at)) => (
+            format!("{}    events: [\n", &text[..at]),
+            format!("    ],\n{}", &text[at + EMPTY.len()..]),
+        ),
+        _ => (text, String::new()),
+    }
+}
+
 /// Parses trace text; `origin` names it in errors (usually the path).
 pub fn from_str(text: &str, origin: &str) -> Result<Trace, TraceError> {
     let fail = |at, message: String| TraceError::new(origin, at, message);

@@ -10,11 +10,13 @@ pub mod codec;
 mod info;
 mod io;
 mod locate;
+mod record;
 mod verify;
 
 pub use info::Info;
 pub use io::{File, MAX_TEXT, from_str, load, read, save, save_checked, to_string, write_atomic};
 pub use locate::{field as locate_field, locate_event};
+pub use record::Recorder;
 pub use verify::{Report, Verdict, check, check_as, verify, verify_as};
 
 use crate::algo::Choice;
@@ -83,6 +85,11 @@ impl Summary {
                 hypotheses += 1;
             }
         }
+        Summary::from_counts(crossings, hypotheses, outcome)
+    }
+
+    /// The summary of a run from its crossings by intent and its tests.
+    pub fn from_counts(crossings: Costs, hypotheses: u64, outcome: &Outcome) -> Summary {
         Summary {
             crossings,
             total: crossings.total(),

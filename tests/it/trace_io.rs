@@ -282,3 +282,61 @@ fn a_live_run_stopped_by_its_viewer_verifies_and_replays() {
         ));
     }
 }
+
+/// `clew run --trace-out` records to disk as the run goes (trace::Recorder)
+/// and puts the file together at the end: the bytes must be those of the
+/// same run serialised whole, plain and gzipped, with and without events.
+#[test]
+fn a_run_recorded_to_disk_is_the_bytes_of_its_trace() {
+    use std::process::Command;
+    let dir = tempfile::tempdir().unwrap();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for (name, algo, max) in [
+        ("one-room", "knots-door", None),
+        ("default", "movable-epsilon", None),
+        ("holes-10x10", "fixed-epsilon", Some(5000u64)),
+        ("petersen", "marker", None),
+    ] {
+        let path = root.join(format!("scenarios/{name}.ron"));
+        let spec = clew::scenario::load(&path).unwrap().spec;
+        let choice = clew::algo::Choice::new(algo, None).unwrap();
+        let (whole, _) = trace::Trace::record(&spec, &choice, max).unwrap();
+        let want = trace::to_string(&whole);
+        for file in ["t.ron", "t.ron.gz"] {
+            let out = dir.path().join(format!("{name}-{file}"));
+            let mut cmd = Command::new(env!("CARGO_BIN_EXE_clew"));
+            cmd.arg("run")
+                .arg(&path)
+                .args(["--algo", algo, "--trace-out"])
+                .arg(&out);
+            if let Some(m) = max {
+                cmd.args(["--max-crossings", &m.to_string()]);
+            }
+            let status = cmd.output().unwrap().status;
+            assert!(status.code().is_some_and(|c| c <= 1), "{name} {algo}");
+            let bytes = std::fs::read(&out).unwrap();
+            let text = if file.ends_with(".gz") {
+                let mut s = String::new();
+                std::io::Read::read_to_string(
+                    &mut flate2::read::GzDecoder::new(&bytes[..]),
+                    &mut s,
+                )
+                .unwrap();
+                s
+            } else {
+                String::from_utf8(bytes).unwrap()
+            };
+            assert!(
+                text == want,
+                "{name} {algo} {file}: the recorded trace differs"
+            );
+        }
+    }
+    // No scratch file is left beside the traces.
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.starts_with('.'))
+        .collect();
+    assert!(left.is_empty(), "{left:?}");
+}
