@@ -348,6 +348,4 @@ pub fn tally(worlds: &[World], oracle: Oracle) -> [usize; 3] {
     t
 }
 
-pub fn large() -> bool {
-    std::env::var("CLEW_LARGE").is_ok_and(|v| v == "1")
-}
+pub use crate::size::large;
