@@ -243,8 +243,8 @@ fn check(args: CheckArgs) -> super::CliResult {
     let builtin = (choice.algorithm.name != clew::algo::NO_ORACLE.name)
         .then(|| Choice::new(choice.algorithm.name, args.length).ok())
         .flatten();
-    // Oracles with which every world can be mapped: a give-up is a failure.
-    let maps_all = !choice.algorithm.pebble && builtin.is_some();
+    // The oracle as `clew mappable` reads it, to judge a give-up.
+    let mappable = clew::mappable::oracle(choice.algorithm.name).ok();
     let (mut worlds, twins) = worlds(args.scenarios.as_deref())?;
     let originals = worlds.len();
     let twin_of: Vec<Option<usize>> = (0..originals)
@@ -294,18 +294,24 @@ fn check(args: CheckArgs) -> super::CliResult {
             (None, Ok(())) => (true, format!("correct, {} crossings", out.costs.total())),
             (None, Err(m)) => (false, format!("WRONG MAP: {m}")),
             (Some(Halt::Cannot(why)), _) => {
-                // A give-up is fine where the built-in cannot finish either,
-                // or with no oracle at all (Section III), until `mappable`.
-                // A world without edges is mapped by looking: never excused.
-                let excused = !maps_all
-                    && world.m() > 0
-                    && (builtin.is_none() || base.as_ref().is_some_and(|b| !b.correct()));
+                // A give-up is right exactly where no robot with this oracle
+                // could finish: where `clew mappable` finds a twin.
+                let answer = mappable.and_then(|o| {
+                    clew::mappable::decide(&world, o, clew::mappable::Limits::default()).ok()
+                });
+                let excused = answer
+                    .as_ref()
+                    .is_some_and(|a| a.verdict == clew::mappable::Verdict::No);
+                let said = match &answer {
+                    Some(a) => format!(" (mappable: {})", a.verdict.word()),
+                    None => String::new(),
+                };
                 (
                     excused,
                     format!(
-                        "{}: {why}",
+                        "{}: {why}{said}",
                         if excused {
-                            "gave up (accepted)"
+                            "gave up (accepted: the world has a twin)"
                         } else {
                             "GAVE UP"
                         }

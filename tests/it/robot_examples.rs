@@ -330,3 +330,49 @@ fn experiment_robot_usage_errors_are_exit_2() {
         assert_eq!(out.status.code(), Some(2), "{args:?}");
     }
 }
+
+/// `robot check` accepts a give-up exactly where `clew mappable` finds a
+/// twin: with no oracle, every world with a cycle has one (a 2-fold cover),
+/// a tree has none, and neither has a world without edges.
+#[test]
+fn robot_check_accepts_a_give_up_only_where_mappable_says_no() {
+    let out = clew(&[
+        "robot",
+        "check",
+        "python3 tests/data/robots/fault.py give_up",
+        "--oracle",
+        "none",
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(1), "{text}");
+    let line = |name: &str| {
+        text.lines()
+            .find(|l| l.contains(&format!(" {name} (")))
+            .unwrap_or_else(|| panic!("no line for {name}:\n{text}"))
+            .to_string()
+    };
+    for world in ["cycle-3", "petersen", "torus-4x4"] {
+        let l = line(world);
+        assert!(
+            l.starts_with("ok ") && l.contains("accepted: the world has a twin"),
+            "{l}"
+        );
+    }
+    for world in ["tree", "one-room"] {
+        let l = line(world);
+        assert!(
+            l.starts_with("FAIL") && l.contains("GAVE UP") && l.contains("mappable: yes"),
+            "{l}"
+        );
+    }
+    // With knots every world can be mapped: a give-up never passes.
+    let out = clew(&[
+        "robot",
+        "check",
+        "python3 tests/data/robots/fault.py give_up",
+        "--oracle",
+        "knots-door",
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(!text.contains("accepted"), "{text}");
+}
