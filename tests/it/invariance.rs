@@ -141,7 +141,7 @@ fn twin_inputs() -> impl Strategy<Value = (World, Vec<usize>, Vec<usize>)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(crate::size::cases(60, 300)))]
+    #![proptest_config(ProptestConfig::with_cases(crate::size::cases(30, 300)))]
 
     #[test]
     fn twins_of_random_worlds_run_identically((w, perm, turns) in twin_inputs()) {

@@ -268,6 +268,10 @@ fn genus_and_crossings_see_what_the_scenarios_are() {
 #[test]
 fn non_planar_maps_keep_their_vertices_apart() {
     for (name, s) in shipped() {
+        // The 20 × 20 worlds are planar and slow to lay out: full sizes only.
+        if s.world.n() > 100 && !crate::size::large() {
+            continue;
+        }
         for algo in ["movable-epsilon", "knots-door"] {
             let maps = maps(&s, algo);
             let mut layout = MapLayout::new();

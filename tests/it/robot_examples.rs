@@ -217,6 +217,10 @@ fn robot_check_passes_the_dfs_robot_and_fails_a_wrong_one() {
     assert!(text.contains("relabelled and rotated"));
     assert!(text.contains("two rooms, three parallel doors"));
     assert!(text.contains(" 0 failed"));
+    // Two more whole checks: the full sizes only (CI sets CLEW_LARGE).
+    if !crate::size::large() {
+        return;
+    }
     let bad = clew(&[
         "robot",
         "check",
@@ -336,6 +340,10 @@ fn experiment_robot_usage_errors_are_exit_2() {
 /// a tree has none, and neither has a world without edges.
 #[test]
 fn robot_check_accepts_a_give_up_only_where_mappable_says_no() {
+    // Twin searches on 49 worlds, twice: the full sizes only (CI sets CLEW_LARGE).
+    if !crate::size::large() {
+        return;
+    }
     let out = clew(&[
         "robot",
         "check",
