@@ -97,7 +97,7 @@ pub struct ExperimentArgs {
     /// With --robot: the string length of its oracle, if it takes one.
     #[arg(long, value_name = "L", requires = "robot")]
     length: Option<u32>,
-    /// A robot program as one more series of fig4a and fig4b (docs/robots.md).
+    /// A robot program as one more series of fig4a, fig4b and fig5 (docs/robots.md).
     #[command(flatten)]
     robot: super::robot::RobotArgs,
 }
@@ -171,9 +171,25 @@ fn config(args: &ExperimentArgs) -> Result<Config, Failure> {
         cfg.max_crossings = m;
     }
     if args.robot.robot.is_some() {
-        if !matches!(args.which, Target::Fig4a | Target::Fig4b | Target::All) {
+        if !matches!(
+            args.which,
+            Target::Fig4a | Target::Fig4b | Target::Fig5 | Target::All
+        ) {
             return Err(Failure::input(
-                "--robot adds a series to fig4a and fig4b (and so to `all`); fig5, table1 and compare take none",
+                "--robot adds a series to fig4a, fig4b and fig5 (and so to `all`); table1 and compare take none",
+            ));
+        }
+        let oracle = args.robot.oracle.as_deref().unwrap_or("none");
+        let takes = clew::algo::named(oracle).is_some_and(|a| a.takes_length);
+        if args.which == Target::Fig5 && !takes {
+            return Err(Failure::input(format!(
+                "fig5 --robot: Figure 5 varies the string length l, so give an oracle that takes one (--oracle bounded, bounded+ or bounded-unknown), not `{}`",
+                clew::text::echo(oracle)
+            )));
+        }
+        if args.which == Target::Fig5 && args.length.is_some() {
+            return Err(Failure::input(
+                "fig5 --robot: the robot runs at every Figure 5 length (--lengths); drop --length",
             ));
         }
         if args.robot.robot_log.is_some() {
@@ -193,9 +209,14 @@ fn config(args: &ExperimentArgs) -> Result<Config, Failure> {
                 clew::text::echo(name)
             )));
         }
+        // Figure 5 sets l per run; any l makes the choice until then.
+        let length = match args.length {
+            None if args.which == Target::Fig5 => Some(1),
+            l => l,
+        };
         let (choice, _) = args
             .robot
-            .choice(args.length, clew::remote::Stderr::Null, false)?
+            .choice(length, clew::remote::Stderr::Null, false)?
             .expect("--robot given");
         cfg.robot = Some(clew::experiment::RobotSeries {
             name: Box::leak(name.to_string().into_boxed_str()),

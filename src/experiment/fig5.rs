@@ -26,6 +26,9 @@ pub struct Fig5 {
     /// `bounded` runs, graph-major then length.
     pub bounded: Vec<Row>,
     pub lengths: Vec<u32>,
+    /// A robot program's runs at every length (`--robot` with an oracle
+    /// that takes one), graph-major then length; empty without one.
+    pub robot: Vec<Row>,
 }
 
 /// One string length's point.
@@ -86,10 +89,38 @@ pub fn run(cfg: &Config, progress: OnProgress) -> Result<Fig5, Error> {
         runs: jobs.len(),
     });
     let bounded = execute(&worlds, &jobs, cfg, progress)?;
+    // A robot carrying a string of l edges, at every l of the sweep; a
+    // give-up is kept as an incorrect row and left out of its means.
+    let mut jobs = Vec::new();
+    if let Some(r) = cfg
+        .robot
+        .as_ref()
+        .filter(|r| r.choice.algorithm.takes_length)
+    {
+        for w in 0..worlds.len() {
+            for &l in &lengths {
+                let mut choice = r.choice;
+                choice.params.length = Some(l);
+                jobs.push(Job {
+                    world: w,
+                    algorithm: r.name,
+                    length: Some(l),
+                    choice,
+                    may_stop: true,
+                });
+            }
+        }
+        progress(Progress::Begin {
+            what: "fig5 (robot)",
+            runs: jobs.len(),
+        });
+    }
+    let robot = execute(&worlds, &jobs, cfg, progress)?;
     Ok(Fig5 {
         circumference,
         bounded,
         lengths,
+        robot,
     })
 }
 
@@ -213,11 +244,45 @@ impl Fig5 {
     pub fn rows(&self) -> Vec<Row> {
         let mut rows = self.circumference.clone();
         rows.extend(self.bounded.iter().cloned());
+        rows.extend(self.robot.iter().cloned());
         rows
+    }
+
+    /// The robot series' name, if there is one.
+    fn robot_name(&self) -> Option<&str> {
+        self.robot.first().map(|r| r.algorithm.as_str())
+    }
+
+    /// The robot's mean and standard error at each length, over the runs
+    /// that finished, and how many gave up.
+    fn robot_levels(&self) -> Vec<(u32, f64, f64, usize)> {
+        self.lengths
+            .iter()
+            .map(|&l| {
+                let at: Vec<&Row> = self.robot.iter().filter(|r| r.length == Some(l)).collect();
+                let costs: Vec<f64> = at
+                    .iter()
+                    .filter(|r| r.correct)
+                    .map(|r| r.total() as f64)
+                    .collect();
+                let (mean, se) = mean_se(&costs);
+                (l, mean, se, at.len() - costs.len())
+            })
+            .collect()
     }
 
     pub fn notes(&self) -> Vec<String> {
         let mut notes: Vec<String> = Vec::new();
+        if let Some(name) = self.robot_name() {
+            let stopped = self.robot.iter().filter(|r| !r.correct).count();
+            if stopped > 0 {
+                notes.push(format!(
+                    "{name} (a robot program): {stopped} of {} runs gave up; they are left out \
+                     of its means",
+                    self.robot.len()
+                ));
+            }
+        }
         let deepest = self.deepest().into_iter().max().unwrap_or(0);
         match self.plateau_exact() {
             Some(l) => notes.push(format!(
@@ -253,7 +318,7 @@ impl Fig5 {
             y_label: "mean edge crossings".into(),
             log_x: false,
             log_y: false,
-            series: vec![Series::solid(
+            series: std::iter::once(Series::solid(
                 "bounded",
                 0,
                 self.levels()
@@ -264,7 +329,23 @@ impl Fig5 {
                         se: lv.se,
                     })
                     .collect(),
-            )],
+            ))
+            .chain(self.robot_name().map(|name| {
+                Series::solid(
+                    format!("{name} (robot)"),
+                    7,
+                    self.robot_levels()
+                        .iter()
+                        .filter(|lv| lv.3 < self.circumference.len())
+                        .map(|&(l, mean, se, _)| Point {
+                            x: l as f64,
+                            y: mean,
+                            se,
+                        })
+                        .collect(),
+                )
+            }))
+            .collect(),
             hlines: vec![(format!("circumference (mean {})", fmt_count(c.round())), c)],
             vlines,
             legend_right: true,
@@ -307,16 +388,32 @@ impl Fig5 {
             deepest.get(deepest.len() / 2).copied().unwrap_or(0),
             deepest.last().copied().unwrap_or(0),
         ));
-        md.push_str("| l | mean | se | graphs equal to circumference |\n|---:|---:|---:|---:|\n");
-        for lv in self.levels() {
+        let robot = self
+            .robot_name()
+            .map(|name| (name.to_string(), self.robot_levels()));
+        match &robot {
+            None => md.push_str(
+                "| l | mean | se | graphs equal to circumference |\n|---:|---:|---:|---:|\n",
+            ),
+            Some((name, _)) => md.push_str(&format!(
+                "| l | mean | se | graphs equal to circumference | {name} mean | se | gave up |\n\
+                 |---:|---:|---:|---:|---:|---:|---:|\n"
+            )),
+        }
+        for (i, lv) in self.levels().iter().enumerate() {
             md.push_str(&format!(
-                "| {} | {:.1} | {:.1} | {}/{} |\n",
+                "| {} | {:.1} | {:.1} | {}/{} |",
                 lv.length,
                 lv.mean,
                 lv.se,
                 lv.equal,
                 self.circumference.len()
             ));
+            if let Some((_, levels)) = &robot {
+                let (_, mean, se, gave_up) = levels[i];
+                md.push_str(&format!(" {mean:.1} | {se:.1} | {gave_up} |"));
+            }
+            md.push('\n');
         }
         md
     }

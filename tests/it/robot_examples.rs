@@ -384,3 +384,50 @@ fn robot_check_accepts_a_give_up_only_where_mappable_says_no() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(!text.contains("accepted"), "{text}");
 }
+
+/// A robot carrying a string of l edges is one more series of Figure 5, at
+/// every length: here an in-process program that runs the built-in
+/// `bounded` through the robot handle, so its rows must equal bounded's.
+#[test]
+fn a_robot_is_one_more_series_of_figure_5_at_every_length() {
+    use clew::algo::{Choice, External, Map, Params, Program};
+    use clew::body::{Halt, Robot};
+    use clew::experiment::{self, Config, RobotSeries, Which, quiet};
+    struct Bounded;
+    impl External for Bounded {
+        fn run(&self, robot: &mut Robot, params: Params) -> Result<Map, Halt> {
+            (clew::algo::named("bounded").unwrap().run)(robot, params)
+        }
+    }
+    let program = Program {
+        name: "bounded-in-process".into(),
+        runner: Some(std::sync::Arc::new(Bounded)),
+    };
+    let cfg = Config {
+        robot: Some(RobotSeries {
+            name: "mine",
+            choice: Choice::robot("bounded", Some(1), program).unwrap(),
+        }),
+        ..Config::quick()
+    };
+    let report = experiment::run(Which::Fig5, &cfg, &quiet).unwrap();
+    let of = |name: &str| -> Vec<_> {
+        report
+            .rows
+            .iter()
+            .filter(|r| r.algorithm == name)
+            .map(|r| (r.seed, r.length, r.costs, r.correct))
+            .collect()
+    };
+    assert!(!of("mine").is_empty());
+    assert_eq!(of("mine"), of("bounded"));
+    let md = report.files.iter().find(|f| f.name == "fig5.md").unwrap();
+    let md = String::from_utf8(md.bytes.clone()).unwrap();
+    assert!(md.contains("| mine mean | se | gave up |"), "{md}");
+    let svg = report.files.iter().find(|f| f.name == "fig5.svg").unwrap();
+    assert!(String::from_utf8_lossy(&svg.bytes).contains("mine (robot)"));
+    // Without a robot Figure 5 is what it was: no robot column.
+    let plain = experiment::run(Which::Fig5, &Config::quick(), &quiet).unwrap();
+    let md = plain.files.iter().find(|f| f.name == "fig5.md").unwrap();
+    assert!(!String::from_utf8_lossy(&md.bytes).contains("gave up |"));
+}
