@@ -324,9 +324,9 @@ fn series_name(which: &[Which]) -> &'static str {
 /// Runs one slice and writes its shard file, nothing else.
 fn run_shard(args: &ExperimentArgs, cfg: &Config, shard: Shard, which: &[Which]) -> CliResult {
     let name = shard.file_name(series_name(which));
+    let pool = pool(args.jobs)?;
     experiment::check_all(&args.out, std::slice::from_ref(&name), args.force)
         .map_err(Failure::input)?;
-    let pool = pool(args.jobs)?;
     let started = Instant::now();
     pool.install(|| -> Result<(), Error> {
         if which.len() > 1 {
@@ -402,10 +402,11 @@ fn pool(jobs: Option<usize>) -> Result<rayon::ThreadPool, Failure> {
 /// Runs (or, merged, re-reads) the series and writes their files.
 fn execute(args: &ExperimentArgs, cfg: &Config, which: &[Which]) -> CliResult {
     let cfg = cfg.clone();
+    // Usage first: a bad --jobs must not leave an empty --out behind.
+    let pool = pool(args.jobs)?;
     // Refuse before spending minutes, not after: every file of the set.
     let names: Vec<String> = which.iter().flat_map(|w| w.outputs()).collect();
     experiment::check_all(&args.out, &names, args.force).map_err(Failure::input)?;
-    let pool = pool(args.jobs)?;
     let jobs = pool.current_num_threads();
     let bars = Bars {
         on: std::io::stderr().is_terminal(),

@@ -417,10 +417,16 @@ fn the_binary_rejects_bad_options() {
         &["experiment", "fig4a", "--jobs", "0"],
         &["experiment", "fig9"],
     ] {
-        let out = clew().args(bad).output().unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let out = clew().current_dir(dir.path()).args(bad).output().unwrap();
         assert_eq!(out.status.code(), Some(2), "{bad:?}");
         let msg = String::from_utf8_lossy(&out.stderr);
         assert!(!msg.contains("panicked"), "{msg}");
+        // Refused as usage, before any output directory is made.
+        assert!(
+            !dir.path().join("results").exists(),
+            "{bad:?} made results/"
+        );
     }
 }
 
