@@ -10,7 +10,7 @@ use clew::event::Event;
 use clew::layout::map::{MapLayout, Rotation, crossings};
 use clew::replay::Observer;
 use clew::run::run;
-use clew::scenario::load;
+use clew::scenario::{Scenario, load, parse};
 use std::path::Path;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -19,10 +19,21 @@ fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
 }
 
-/// The map after each augmentation of a run of `algo` on a shipped scenario.
-fn maps(name: &str, algo: &str) -> Vec<Rotation> {
+/// A shipped scenario, or `holes-23x23`: a lattice with 20% holes of about
+/// 400 rooms, the budget's size (the shipped holed lattices stop at 320).
+fn scenario(name: &str) -> Scenario {
+    if name == "holes-23x23" {
+        let text = "Scenario(name: \"holes-23x23\", description: \"\", \
+                    world: Lattice(rows: 23, cols: 23, holes: 0.2, seed: 1))";
+        return parse(text, name).unwrap();
+    }
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("scenarios/{name}.ron"));
-    let s = load(&path).unwrap();
+    load(&path).unwrap()
+}
+
+/// The map after each augmentation of a run of `algo` on a scenario.
+fn maps(name: &str, algo: &str) -> Vec<Rotation> {
+    let s = scenario(name);
     let choice = Choice::new(algo, None).unwrap();
     let mut events: Vec<Event> = Vec::new();
     assert!(run(&s.world, &choice, None, &mut events).correct());
@@ -43,12 +54,13 @@ fn main() {
     println!(
         "map layout benchmark: one update per augmentation, {passes} pass(es), median over all"
     );
-    for name in ["lattice-20x20", "holes-20x20"] {
+    for name in ["lattice-20x20", "holes-20x20", "holes-23x23"] {
         for algo in ["movable-epsilon", "knots-door"] {
             let maps = maps(name, algo);
             let mut times: Vec<Duration> = Vec::new();
             let mut late: Vec<Duration> = Vec::new();
             let mut last_crossings = 0;
+            let mut last_time = Duration::ZERO;
             for _ in 0..passes {
                 let mut layout = MapLayout::new();
                 for rot in &maps {
@@ -60,6 +72,7 @@ fn main() {
                         late.push(el);
                     }
                     last_crossings = crossings(rot, pos);
+                    last_time = el;
                 }
             }
             times.sort();
@@ -67,13 +80,14 @@ fn main() {
             let q = |v: &[Duration], f: f64| ms(v[((v.len() - 1) as f64 * f) as usize]);
             println!(
                 "{name} {algo}: {} updates, n up to {}: median {:.3} ms, p90 {:.3} ms, max {:.3} ms; \
-                 at n >= 3/4 of the final: median {:.3} ms; final crossings {last_crossings}",
+                 at n >= 3/4 of the final: median {:.3} ms; the complete map {:.3} ms, crossings {last_crossings}",
                 maps.len(),
                 maps.last().unwrap().len(),
                 q(&times, 0.5),
                 q(&times, 0.9),
                 q(&times, 1.0),
                 q(&late, 0.5),
+                ms(last_time),
             );
         }
     }

@@ -10,6 +10,7 @@
 
 use super::faces::Faces;
 use super::map::Rotation;
+use super::plane::P;
 use std::collections::VecDeque;
 use std::f64::consts::{PI, TAU};
 
@@ -182,6 +183,31 @@ pub fn conjugate_gradient(
     x
 }
 
+/// One axis of the solver's start: `warm` where it has the vertex, else the
+/// tree's offset from the first neighbour placed before it. Roots keep the
+/// tree's place: their rows pin them there.
+fn warm_start(
+    tree: &[P],
+    warm: &[P],
+    adj: &[Vec<(usize, f64, f64)>],
+    roots: &[bool],
+    axis: usize,
+) -> Vec<f64> {
+    let coord = |p: P| if axis == 0 { p.0 } else { p.1 };
+    let mut start: Vec<f64> = tree.iter().map(|&p| coord(p)).collect();
+    for v in 0..tree.len() {
+        if roots[v] {
+            continue;
+        }
+        if v < warm.len() && warm[v].0.is_finite() && warm[v].1.is_finite() {
+            start[v] = coord(warm[v]);
+        } else if let Some(&(w, _, _)) = adj[v].iter().find(|&&(w, _, _)| w < v) {
+            start[v] = start[w] + coord(tree[v]) - coord(tree[w]);
+        }
+    }
+    start
+}
+
 /// Door directions (radians, x east, y north) turned out along a breadth-first
 /// tree from vertex 0, whose door 0 points north; vertices the tree does not
 /// reach (a map that is not connected) start their own tree pointing north.
@@ -226,9 +252,12 @@ pub fn door_directions(rot: &Rotation, faces: &Faces, theta: &[f64]) -> Vec<Vec<
 }
 
 /// Positions whose edges best match the directions with unit length
-/// (least squares, vertex 0 at the origin), started from the tree's.
-pub fn fit_positions(rot: &Rotation, dir: &[Vec<f64>]) -> Vec<(f64, f64)> {
-    fit(rot, dir, true)
+/// (least squares, vertex 0 at the origin). The solver starts from `warm`,
+/// the fit of the map this one extends, with each new vertex placed off an
+/// older neighbour as the tree places it: one augmentation moves the optimum
+/// little, so this takes a fraction of the iterations a cold start takes.
+pub fn fit_positions(rot: &Rotation, dir: &[Vec<f64>], warm: &[P]) -> Vec<P> {
+    fit(rot, dir, Some(warm))
 }
 
 /// The positions a breadth-first tree from vertex 0 gives, each vertex one
@@ -238,10 +267,10 @@ pub fn fit_positions(rot: &Rotation, dir: &[Vec<f64>]) -> Vec<(f64, f64)> {
 /// the map instead (a torus lattice into a piece of the plane lattice, each
 /// vertex on a point of its own).
 pub fn tree_positions(rot: &Rotation, dir: &[Vec<f64>]) -> Vec<(f64, f64)> {
-    fit(rot, dir, false)
+    fit(rot, dir, None)
 }
 
-fn fit(rot: &Rotation, dir: &[Vec<f64>], fitted: bool) -> Vec<(f64, f64)> {
+fn fit(rot: &Rotation, dir: &[Vec<f64>], warm: Option<&[P]>) -> Vec<(f64, f64)> {
     let n = rot.len();
     let mut pos = vec![(f64::NAN, f64::NAN); n];
     let mut edges: Vec<(usize, usize, f64, f64)> = Vec::new();
@@ -286,9 +315,9 @@ fn fit(rot: &Rotation, dir: &[Vec<f64>], fitted: bool) -> Vec<(f64, f64)> {
         }
         origin += 2.0;
     }
-    if !fitted {
+    let Some(warm) = warm else {
         return pos;
-    }
+    };
     let roots: Vec<bool> = {
         let mut r = vec![false; n];
         let mut seen = vec![false; n];
@@ -355,14 +384,11 @@ fn fit(rot: &Rotation, dir: &[Vec<f64>], fitted: bool) -> Vec<(f64, f64)> {
                 }
             }
         };
-        let start: Vec<f64> = pos
-            .iter()
-            .map(|p| if axis == 0 { p.0 } else { p.1 })
-            .collect();
+        let start = warm_start(&pos, warm, &adj, &roots, axis);
         let diag: Vec<f64> = (0..n)
             .map(|v| if roots[v] { 1.0 } else { adj[v].len() as f64 })
             .collect();
-        let x = conjugate_gradient(&mut mul_free, &diag, &b, start, 1e-9, 2 * n + 20);
+        let x = conjugate_gradient(&mut mul_free, &diag, &b, start, 1e-6, 2 * n + 20);
         for v in 0..n {
             if axis == 0 {
                 pos[v].0 = x[v];

@@ -11,6 +11,7 @@
 
 use super::angles::{corner_angles, door_directions, fit_positions, tree_positions};
 use super::faces::Faces;
+use super::lattice;
 use super::mover::Mover;
 use super::plane::{self, P};
 use super::shape::Shape;
@@ -38,6 +39,11 @@ pub struct MapLayout {
     /// The last right-angle corners that made an exact grid: the next
     /// rounding keeps to them, so guesses at the frontier do not flip.
     right: Vec<f64>,
+    /// The last grid drawing's door directions: the next search tries them
+    /// first.
+    grid: lattice::Dirs,
+    /// The last smooth ideal drawing: each update's fit starts from it.
+    fit_smooth: Vec<P>,
 }
 
 impl MapLayout {
@@ -64,9 +70,16 @@ impl MapLayout {
         // smooth angles.
         let mut tries = Vec::new();
         let snapped = snap(rot, &faces, outer, &prior);
-        if let Some(right) = snapped {
+        if let Some(grid) = lattice::embed(rot, &faces, outer, snapped.as_deref(), &self.grid) {
+            self.right = grid.theta.clone();
+            self.grid = grid.dirs;
+            tries.push((grid.theta, grid.turtle, grid.pos));
+        } else if let Some(right) = snapped {
             let turtle = door_directions(rot, &faces, &right);
-            let ideal = fit_positions(rot, &turtle);
+            // An exact grid has every edge unit and along its doors: the
+            // tree's positions already are that drawing when it exists (a
+            // least-squares fit could only return them), so no solve.
+            let ideal = tree_positions(rot, &turtle);
             if unit_edges(&shape.edges, &ideal) {
                 self.right = right.clone();
                 tries.push((right, turtle, ideal));
@@ -79,7 +92,8 @@ impl MapLayout {
         let mut clean = tries.first().is_some_and(ok).then_some(0);
         if clean.is_none() {
             let turtle = door_directions(rot, &faces, &smooth);
-            let ideal = fit_positions(rot, &turtle);
+            let ideal = fit_positions(rot, &turtle, &self.fit_smooth);
+            self.fit_smooth = ideal.clone();
             tries.push((smooth, turtle, ideal));
             clean = ok(tries.last().unwrap()).then_some(tries.len() - 1);
         }
@@ -238,13 +252,20 @@ fn spread(pos: &mut [P]) {
 fn relax(pos: &mut Vec<P>, ideal: &[P], shape: &Shape) {
     let mut mover = Mover::new(std::mem::take(pos), &shape.edges);
     let n = ideal.len();
+    // A vertex that could not move is tried again only once a neighbour has
+    // moved: otherwise nothing near it has changed, and on a drawing that
+    // cannot reach its ideal the retries were most of the time.
+    let mut blocked = vec![false; n];
+    let mut stirred = vec![false; n];
     for _ in 0..SWEEPS {
         let mut moved = false;
+        let mut now_stirred = vec![false; n];
         for (v, &goal) in ideal.iter().enumerate() {
             let at = mover.pos[v];
-            if plane::dist(at, goal) < 1e-3 {
+            if plane::dist(at, goal) < 1e-3 || (blocked[v] && !stirred[v]) {
                 continue;
             }
+            blocked[v] = true;
             let mut f = 1.0;
             for _ in 0..4 {
                 let to = (
@@ -253,6 +274,10 @@ fn relax(pos: &mut Vec<P>, ideal: &[P], shape: &Shape) {
                 );
                 if mover.try_move(v, to) {
                     moved = true;
+                    blocked[v] = false;
+                    for &w in &shape.order[v] {
+                        now_stirred[w] = true;
+                    }
                     break;
                 }
                 f /= 2.0;
@@ -261,6 +286,7 @@ fn relax(pos: &mut Vec<P>, ideal: &[P], shape: &Shape) {
         if !moved {
             break;
         }
+        stirred = now_stirred;
     }
     // Where the ideal itself is crowded, push crowded vertices apart.
     for _ in 0..SWEEPS / 2 {

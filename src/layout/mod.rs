@@ -3,6 +3,7 @@
 
 mod angles;
 mod faces;
+mod lattice;
 pub mod map;
 mod mover;
 mod plane;

@@ -78,53 +78,72 @@ impl App {
         let a = ui::areas(self, self.screen);
         let at = Position::new(ev.column, ev.row);
         match ev.kind {
-            MouseEventKind::ScrollUp | MouseEventKind::ScrollDown => {
+            MouseEventKind::ScrollUp | MouseEventKind::ScrollDown if a.log.contains(at) => {
                 let up = ev.kind == MouseEventKind::ScrollUp;
-                if a.world.contains(at) {
-                    let (scene, frame) = world::frame_in(self, a.world);
-                    let view = &mut self.world_view;
-                    if up {
-                        // Zoom toward the point under the mouse.
-                        let (cx, cy) = (
-                            f64::from(ev.column) - f64::from(frame.area.x),
-                            f64::from(ev.row) - f64::from(frame.area.y),
-                        );
-                        let c = frame.centre();
-                        let (ux, uy) = frame.per_cell();
-                        let (w, h) = (f64::from(frame.area.width), f64::from(frame.area.height));
-                        let point = (c.0 + (cx - w / 2.0) * ux, c.1 - (cy - h / 2.0) * uy);
-                        if view.overview {
-                            view.overview = false;
-                        } else {
-                            if view.zoom > 0 || scene.robot.is_some() {
-                                view.follow = false;
-                            }
-                            view.zoom_in(Some(point));
-                        }
-                    } else if frame.around {
-                        view.overview = true;
+                self.update(if up { Action::LogUp } else { Action::LogDown });
+            }
+            MouseEventKind::Down(MouseButton::Left) if a.bar.contains(at) => {
+                self.drag = Some(at);
+                self.seek_bar(a.bar, ev.column);
+            }
+            MouseEventKind::Drag(MouseButton::Left)
+                if self.drag.is_some_and(|from| a.bar.contains(from)) =>
+            {
+                self.drag = Some(at);
+                self.seek_bar(a.bar, ev.column);
+            }
+            _ => self.mouse_in_world(ev, a.world),
+        }
+    }
+
+    /// A mouse event for the world pane drawn in `world` (the stepper's, or
+    /// one side of compare): the wheel zooms (toward the point under the
+    /// mouse), a drag pans, a click on a vertex inspects it.
+    pub fn mouse_in_world(&mut self, ev: MouseEvent, world_area: Rect) {
+        let at = Position::new(ev.column, ev.row);
+        match ev.kind {
+            MouseEventKind::ScrollUp | MouseEventKind::ScrollDown => {
+                if !world_area.contains(at) {
+                    return;
+                }
+                let up = ev.kind == MouseEventKind::ScrollUp;
+                let (scene, frame) = world::frame_in(self, world_area);
+                let view = &mut self.world_view;
+                if up {
+                    // Zoom toward the point under the mouse.
+                    let (cx, cy) = (
+                        f64::from(ev.column) - f64::from(frame.area.x),
+                        f64::from(ev.row) - f64::from(frame.area.y),
+                    );
+                    let c = frame.centre();
+                    let (ux, uy) = frame.per_cell();
+                    let (w, h) = (f64::from(frame.area.width), f64::from(frame.area.height));
+                    let point = (c.0 + (cx - w / 2.0) * ux, c.1 - (cy - h / 2.0) * uy);
+                    if view.overview {
+                        view.overview = false;
                     } else {
-                        view.zoom_out();
+                        if view.zoom > 0 || scene.robot.is_some() {
+                            view.follow = false;
+                        }
+                        view.zoom_in(Some(point));
                     }
-                } else if a.log.contains(at) {
-                    self.update(if up { Action::LogUp } else { Action::LogDown });
+                } else if frame.around {
+                    view.overview = true;
+                } else {
+                    view.zoom_out();
                 }
             }
             MouseEventKind::Down(MouseButton::Left) => {
                 self.drag = Some(at);
-                if a.bar.contains(at) {
-                    self.seek_bar(a.bar, ev.column);
-                } else if a.world.contains(at) {
-                    self.click_world(a.world, at);
+                if world_area.contains(at) {
+                    self.click_world(world_area, at);
                 }
             }
             MouseEventKind::Drag(MouseButton::Left) => {
                 let Some(from) = self.drag else { return };
                 self.drag = Some(at);
-                if a.bar.contains(from) {
-                    self.seek_bar(a.bar, ev.column);
-                } else if a.world.contains(from) {
-                    let (_, frame) = world::frame_in(self, a.world);
+                if world_area.contains(from) {
+                    let (_, frame) = world::frame_in(self, world_area);
                     let (ux, uy) = frame.per_cell();
                     let d = (
                         -(f64::from(at.x) - f64::from(from.x)) * ux,

@@ -166,9 +166,15 @@ fn final_layout(name: &str, algo: &str) -> (Rotation, MapLayout) {
     (maps.last().unwrap().clone(), layout)
 }
 
+/// Lattices with holes too: the completed map is searched for a unit grid
+/// drawing (`layout::lattice`), which the corner angles alone did not find.
 #[test]
 fn complete_lattices_are_exact_grids() {
-    for name in ["lattice-4x4", "lattice-8x8", "lattice-20x20"] {
+    let mut names = vec!["lattice-4x4", "lattice-8x8", "default", "holes-10x10"];
+    if crate::size::large() {
+        names.extend(["lattice-20x20", "holes-20x20"]);
+    }
+    for name in names {
         for algo in ["movable-epsilon", "knots-door"] {
             let (rot, layout) = final_layout(name, algo);
             let pos = layout.positions();

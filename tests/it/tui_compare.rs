@@ -319,3 +319,38 @@ fn nothing_runs_into_a_corner_at_any_size() {
         }
     }
 }
+
+/// The wheel zooms the world pane it is over, and only that side's; a drag
+/// pans it; the rest of the screen ignores the mouse.
+#[test]
+fn the_mouse_zooms_and_pans_each_side_on_its_own() {
+    use ratatui::crossterm::event::{MouseButton, MouseEventKind};
+    let mut c = compare("fixed-epsilon", "movable-epsilon");
+    c.resize(ratatui::layout::Rect::new(0, 0, 120, 40));
+    // At 120 × 40, side A's world pane spans columns 1–59 and rows 2–19,
+    // side B's columns 60–118.
+    c.mouse(mouse(MouseEventKind::ScrollUp, 20, 8));
+    assert_eq!(c.side(0).world_view().zoom, 1, "A zoomed");
+    assert_eq!(c.side(1).world_view().zoom, 0, "B did not");
+    c.mouse(mouse(MouseEventKind::ScrollUp, 80, 8));
+    assert_eq!(c.side(1).world_view().zoom, 1, "B zoomed");
+    let before = render_text(&c, 120, 40);
+    c.mouse(mouse(MouseEventKind::Down(MouseButton::Left), 20, 8));
+    c.mouse(mouse(MouseEventKind::Drag(MouseButton::Left), 30, 12));
+    c.mouse(mouse(MouseEventKind::Up(MouseButton::Left), 30, 12));
+    let after = render_text(&c, 120, 40);
+    assert_ne!(after, before, "the drag panned A");
+    let half = |t: &str, right: bool| -> String {
+        t.lines()
+            .map(|l| {
+                let cells: Vec<char> = l.chars().collect();
+                let (a, b) = cells.split_at(cells.len() / 2);
+                if right { b } else { a }.iter().collect::<String>() + "\n"
+            })
+            .collect()
+    };
+    assert_eq!(half(&after, true), half(&before, true), "B did not move");
+    // The wheel over the totals row does nothing.
+    c.mouse(mouse(MouseEventKind::ScrollUp, 20, 36));
+    assert_eq!(render_text(&c, 120, 40), after);
+}

@@ -8,7 +8,7 @@ use clew::tui::widgets::world::{frame, frame_in};
 use clew::tui::{Action, App, View, render_text, ui};
 use common::*;
 use ratatui::buffer::Buffer;
-use ratatui::crossterm::event::{KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
+use ratatui::crossterm::event::{MouseButton, MouseEventKind};
 use ratatui::layout::Rect;
 use ratatui::widgets::Widget;
 
@@ -279,15 +279,6 @@ fn a_large_lattice_zooms_into_the_grid_around_the_robot() {
     assert_eq!(app.world_view().zoom, 0);
 }
 
-fn mouse(kind: MouseEventKind, column: u16, row: u16) -> MouseEvent {
-    MouseEvent {
-        kind,
-        column,
-        row,
-        modifiers: KeyModifiers::NONE,
-    }
-}
-
 #[test]
 fn the_mouse_seeks_scrolls_zooms_and_inspects() {
     let mut app = recorded(shipped("default"), "movable-epsilon", None);
@@ -379,6 +370,21 @@ fn snapshots_of_both_views_at_every_size() {
             insta::assert_snapshot!(name, render_text(&app, w, h));
         }
     }
+}
+
+/// A completed lattice with holes: the robot's map goes on the character grid
+/// like the world (`layout::lattice`), every explored edge a line.
+#[test]
+fn a_completed_lattice_with_holes_is_a_grid_in_the_map_view() {
+    let mut app = recorded(shipped("holes-10x10"), "movable-epsilon", None);
+    app.update(Action::End);
+    app.update(Action::ToggleView);
+    let text = render_text(&app, 120, 40);
+    assert!(
+        !text.chars().any(|c| ('\u{2801}'..='\u{28ff}').contains(&c)),
+        "no braille: the map is drawn on the grid\n{text}"
+    );
+    insta::assert_snapshot!("map_holes_10x10_complete_120x40", text);
 }
 
 /// No vertex is hidden: every vertex in view shows its own glyph (the robot,

@@ -19,7 +19,7 @@ use super::action::{self, Action};
 use super::app::{App, Mode, SPEEDS};
 use super::term::Screen;
 use ratatui::buffer::Buffer;
-use ratatui::crossterm::event::KeyEvent;
+use ratatui::crossterm::event::{KeyEvent, MouseButton, MouseEvent, MouseEventKind};
 use ratatui::layout::Rect;
 use ratatui::widgets::Widget;
 use std::time::Duration;
@@ -38,6 +38,8 @@ pub struct Compare {
     pub(crate) pseudocode: bool,
     pub(crate) status: Option<String>,
     quit: bool,
+    /// The size the last frame was drawn at, for the mouse.
+    screen: Rect,
 }
 
 impl Compare {
@@ -52,6 +54,7 @@ impl Compare {
             help: false,
             help_scroll: 0,
             pseudocode: false,
+            screen: Rect::new(0, 0, 120, 40),
             status: Some(
                 "→ steps both by a crossing, } both to the next augmentation, ? explains".into(),
             ),
@@ -365,6 +368,30 @@ impl Screen for Compare {
         if let Some(a) = action::for_key(key, &self.mode, self.help) {
             self.update(a);
         }
+    }
+
+    fn mouse(&mut self, ev: MouseEvent) {
+        // The world panes take the wheel and drags as the stepper's does,
+        // each side its own; nothing else on this screen is a target.
+        if self.help || self.pseudocode {
+            return;
+        }
+        let columns = ui::areas(self, self.screen).columns;
+        let at = ratatui::layout::Position::new(ev.column, ev.row);
+        for (side, col) in self.sides.iter_mut().zip(columns) {
+            let world = ui::side_areas(col)[1];
+            let down = matches!(ev.kind, MouseEventKind::Down(MouseButton::Left));
+            if down && world.contains(at) {
+                // Compare has no inspector: a press only starts a drag.
+                side.drag = Some(at);
+            } else if world.contains(at) || side.drag.is_some() {
+                side.mouse_in_world(ev, world);
+            }
+        }
+    }
+
+    fn resize(&mut self, area: Rect) {
+        self.screen = area;
     }
 
     fn draw(&self, area: Rect, buf: &mut Buffer) {

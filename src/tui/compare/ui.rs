@@ -49,19 +49,15 @@ impl Widget for &Compare {
         if let Some(title) = widgets::status::title(self.status(), area.width) {
             outer = outer.title_bottom(title);
         }
-        let inner = outer.inner(area);
         outer.render(area, buf);
-        let [main, summary, keys, status] = Layout::vertical([
-            Constraint::Fill(1),
-            Constraint::Length(2),
-            Constraint::Length(1),
-            Constraint::Length(status_rows),
-        ])
-        .areas(inner);
+        let Areas {
+            inner,
+            columns,
+            summary,
+            keys,
+            status,
+        } = areas(self, area);
         widgets::status::render(self.status().filter(|_| status_rows > 0), status, buf);
-        let columns: [Rect; 2] =
-            Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)])
-                .areas(main);
         for (i, col) in columns.into_iter().enumerate() {
             let name = if i == 0 { "A" } else { "B" };
             side(self.side(i), name, self.pseudocode, col, buf);
@@ -74,17 +70,54 @@ impl Widget for &Compare {
     }
 }
 
-/// One side: its header, then the world (or with `code` its pseudocode),
-/// the hypothesis and, given room, the costs.
-fn side(app: &App, name: &str, code: bool, area: Rect, buf: &mut Buffer) {
+/// Where compare draws, for drawing and the mouse alike.
+pub(super) struct Areas {
+    inner: Rect,
+    /// Side A's column and side B's.
+    pub columns: [Rect; 2],
+    summary: Rect,
+    keys: Rect,
+    status: Rect,
+}
+
+pub(super) fn areas(c: &Compare, area: Rect) -> Areas {
+    let status_rows = widgets::status::rows(c.status(), area.width);
+    let inner = Block::bordered().inner(area);
+    let [main, summary, keys, status] = Layout::vertical([
+        Constraint::Fill(1),
+        Constraint::Length(2),
+        Constraint::Length(1),
+        Constraint::Length(status_rows),
+    ])
+    .areas(inner);
+    let columns =
+        Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(main);
+    Areas {
+        inner,
+        columns,
+        summary,
+        keys,
+        status,
+    }
+}
+
+/// A side column's header, world, hypothesis and (given room) costs.
+pub(super) fn side_areas(area: Rect) -> [Rect; 4] {
     let costs = if area.height >= 30 { 9 } else { 0 };
-    let [head, world, hypothesis, cost] = Layout::vertical([
+    Layout::vertical([
         Constraint::Length(1),
         Constraint::Fill(1),
         Constraint::Length(7),
         Constraint::Length(costs),
     ])
-    .areas(area);
+    .areas(area)
+}
+
+/// One side: its header, then the world (or with `code` its pseudocode),
+/// the hypothesis and, given room, the costs.
+fn side(app: &App, name: &str, code: bool, area: Rect, buf: &mut Buffer) {
+    let [head, world, hypothesis, cost] = side_areas(area);
+    let costs = cost.height;
     let more = if app.running() { "…" } else { "" };
     let augs = app.observer().activity().augmentations;
     let (k, n) = (app.step(), app.total());

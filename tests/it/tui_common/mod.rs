@@ -46,3 +46,17 @@ pub fn recorded(s: Scenario, algo: &str, length: Option<u32>) -> App {
         Some(out),
     )
 }
+
+/// A mouse event with no modifier.
+pub fn mouse(
+    kind: ratatui::crossterm::event::MouseEventKind,
+    column: u16,
+    row: u16,
+) -> ratatui::crossterm::event::MouseEvent {
+    ratatui::crossterm::event::MouseEvent {
+        kind,
+        column,
+        row,
+        modifiers: ratatui::crossterm::event::KeyModifiers::NONE,
+    }
+}
