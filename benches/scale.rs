@@ -110,13 +110,10 @@ fn degree() {
         }
         let choice = Choice::new(a.name, a.takes_length.then_some(64)).expect("registered");
         let (l, lh, _, lhyp) = rate(&lattice, &choice);
-        // fixed-epsilon* is not among MODEL.md's exceptions, but it lists
-        // and sorts U over a full tree of S at every augmentation, as its
-        // paper twin does: O(|S|) per augmentation, hours on 10^6 leaves.
-        let per_degree = matches!(
-            a.name,
-            "fixed-epsilon" | "fixed-epsilon+" | "fixed-epsilon*" | "fixed-marker"
-        );
+        // MODEL.md's exceptions; fixed-epsilon+ is among them, but its
+        // degree rule drops every hypothesis on a star, so it runs on the
+        // large one with the rest (as fixed-epsilon* does).
+        let per_degree = matches!(a.name, "fixed-epsilon" | "fixed-marker");
         let star = if per_degree { &star_small } else { &star_big };
         let (s, sh, sx, shyp) = rate(star, &choice);
         let per_h = |ns: f64, h: u64| {

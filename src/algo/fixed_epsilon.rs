@@ -59,11 +59,12 @@ fn validate(
 ) -> Result<Pose, Halt> {
     // Test paths run up the search tree rooted at v0, which only changes on
     // an augmentation: one search serves every hypothesis of this e.
-    search.tree(map, 0);
-    let mut hypotheses = hypotheses(map, search);
-    if prune {
-        hypotheses.retain(|h| map.degree(h.v as usize) == robot.degree());
-    }
+    let hypotheses = if prune {
+        hypotheses_of_degree(map, search, robot.degree())
+    } else {
+        search.tree(map, 0);
+        hypotheses(map, search)
+    };
     test_all(robot, map, search, e, &hypotheses, 0, prune)
 }
 
@@ -137,6 +138,42 @@ pub(super) fn hypotheses(map: &Map, tree: &Search) -> Vec<Half> {
     let mut u: Vec<Half> = map.u().collect();
     // `u()` is already in map-id order and the sort is stable.
     u.sort_by_key(|h| tree.depth(h.v as usize));
+    u
+}
+
+/// The hypotheses whose v'_k has degree `d`, in the order of [`hypotheses`]
+/// (the others are what the degree rule drops), with `search` holding the
+/// tree rooted at v0 as far as their test paths need. U is listed from the
+/// vertices with an open door, an index, not from S, and the tree stops
+/// growing once it has reached them all (with none, it is not grown): an
+/// augmentation then costs what its hypotheses need, not O(|S|).
+pub(super) fn hypotheses_of_degree(map: &Map, search: &mut Search, d: usize) -> Vec<Half> {
+    let mut at: Vec<u32> = map
+        .vertices_with_open()
+        .iter()
+        .copied()
+        .filter(|&v| map.degree(v as usize) == d)
+        .collect();
+    if at.is_empty() {
+        return Vec::new();
+    }
+    at.sort_unstable();
+    let mut u: Vec<Half> = at
+        .iter()
+        .flat_map(|&v| {
+            map.open_doors(v as usize)
+                .map(move |b| Half::new(v as usize, b))
+        })
+        .collect();
+    let mut left = at.len() - usize::from(at.binary_search(&0).is_ok());
+    search.tree_until(map, 0, |w| {
+        if at.binary_search(&(w as u32)).is_ok() {
+            left -= 1;
+        }
+        left == 0
+    });
+    // `u` is in map-id order and the sort is stable, as in `hypotheses`.
+    u.sort_by_key(|h| search.depth(h.v as usize));
     u
 }
 

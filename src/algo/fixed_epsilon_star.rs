@@ -31,7 +31,7 @@
 //!   a consistent probe is not a proof, only the string at v0 is. The last
 //!   one standing is confirmed only by reaching v0 the way it says.
 
-use super::fixed_epsilon::{hypotheses, retrace, test_path};
+use super::fixed_epsilon::{hypotheses_of_degree, retrace, test_path};
 use super::map::Door;
 use super::nav::greedy;
 use super::search::Search;
@@ -55,17 +55,15 @@ pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
 type Seen = (usize, Option<usize>);
 
 fn validate(robot: &mut Robot, map: &mut Map, search: &mut Search, e: Half) -> Result<Pose, Halt> {
-    search.tree(map, 0);
     let d = robot.degree();
     let here = robot.tied_here().map(|s| s.unwrap_or(0));
-    let mut open = hypotheses(map, search);
+    let mut open = hypotheses_of_degree(map, search, d);
     open.retain(|h| {
         let y = h.v as usize;
-        map.degree(y) == d
-            && match here {
-                Some(s) => y == 0 && s == (d - h.door as usize) % d,
-                None => y != 0,
-            }
+        match here {
+            Some(s) => y == 0 && s == (d - h.door as usize) % d,
+            None => y != 0,
+        }
     });
     // Entry-relative index of the robot's door 0 at v_u.
     let mut turn = 0;

@@ -121,6 +121,13 @@ impl Search {
         self.grow(map, root, |_, _| false);
     }
 
+    /// [`Search::tree`], stopped once `done` says so of a vertex just
+    /// reached. Depths and parents of the vertices reached are those of the whole
+    /// tree: breadth-first order fixes them on discovery.
+    pub fn tree_until(&mut self, map: &Map, root: usize, mut done: impl FnMut(usize) -> bool) {
+        self.grow(map, root, |w, _| done(w));
+    }
+
     /// The depth of `v` in the last search, if it reached v.
     pub fn depth(&self, v: usize) -> Option<u32> {
         (self.mark.get(v) == Some(&self.stamp)).then(|| self.dist[v])

@@ -4,7 +4,7 @@
 
 use super::{CliResult, Failure};
 use clap::Subcommand;
-use clew::replay::{count, narrate_for};
+use clew::replay::{Observer, Steps, count, narrate_for};
 use clew::trace::{self, Info};
 use std::path::{Path, PathBuf};
 
@@ -45,8 +45,15 @@ pub fn run(cmd: TraceCmd) -> CliResult {
 
 fn at(file: &Path, step: usize, event: bool) -> CliResult {
     let f = trace::read(file).map_err(Failure::input)?;
-    let timeline = f.timeline().map_err(Failure::input)?;
-    let (len, total) = (timeline.len(), timeline.crossing_count());
+    // The whole trace is checked as the stepper would load it, but on one
+    // running state: no timeline, whose checkpoints a single look at one
+    // step does not need.
+    f.trace
+        .check_events()
+        .map_err(|e| Failure::input(f.locate(e)))?;
+    let events = &f.trace.events;
+    let steps = Steps::of(events);
+    let (len, total) = (events.len(), steps.crossing_count());
     let algorithm = f.trace.algorithm.as_str();
     let applied = if event {
         if step > len {
@@ -64,10 +71,9 @@ fn at(file: &Path, step: usize, event: bool) -> CliResult {
             count(total as u64, "crossing", "crossings")
         )));
     } else {
-        timeline.step_position(step)
+        steps.step_position(step)
     };
-    let k = timeline.crossings_within(applied);
-    let state = timeline.at(applied);
+    let k = steps.crossings_within(applied);
     println!(
         "{} at step {k} of {total} (after {applied} of {len} events)",
         file.display()
@@ -77,16 +83,28 @@ fn at(file: &Path, step: usize, event: bool) -> CliResult {
     let from = if k == 0 {
         0
     } else {
-        timeline.events_through_crossing(k) - 1
+        steps.events_through_crossing(k) - 1
     };
+    let choice = f.trace.choice().map_err(|e| Failure::input(f.locate(e)))?;
+    let world = f
+        .trace
+        .scenario()
+        .map_err(|e| Failure::input(f.locate(e)))?
+        .world;
+    let mut state = Observer::for_choice(world, &choice);
+    let apply = |state: &mut Observer, e: &clew::event::Event| {
+        state
+            .apply(e)
+            .map_err(|c| Failure::input(format!("{}: {c}", file.display())))
+    };
+    for e in &events[..from.min(applied)] {
+        apply(&mut state, e)?;
+    }
     if from < applied {
         println!("  step {k}:");
-        let mut before = timeline.at(from);
-        for e in &timeline.events()[from..applied] {
-            println!("    {}", narrate_for(e, &before, algorithm));
-            before
-                .apply(e)
-                .map_err(|c| Failure::input(format!("{}: {c}", file.display())))?;
+        for e in &events[from..applied] {
+            println!("    {}", narrate_for(e, &state, algorithm));
+            apply(&mut state, e)?;
         }
     }
     println!(

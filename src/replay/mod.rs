@@ -6,9 +6,11 @@ mod narrate;
 mod observer;
 pub mod pseudocode;
 pub mod reading;
+mod steps;
 mod timeline;
 
 pub use describe::{count, describe};
 pub use narrate::{narrate, narrate_for};
 pub use observer::{Activity, Contradiction, Hypothesis, Observer, Verdict};
+pub use steps::Steps;
 pub use timeline::Timeline;

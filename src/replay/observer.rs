@@ -88,6 +88,17 @@ impl Observer {
         self
     }
 
+    /// The state at the start of a run of `choice`: a robot program's
+    /// narration is advisory, a built-in's is checked.
+    pub fn for_choice(world: Arc<World>, choice: &crate::algo::Choice) -> Observer {
+        let state = Observer::new(world, choice.string());
+        if choice.is_robot() {
+            state.advisory()
+        } else {
+            state
+        }
+    }
+
     pub fn new(world: Arc<World>, length: StringLength) -> Observer {
         let start = (world.start(), world.start_port());
         let map = Map::new(world.degree(world.start()));

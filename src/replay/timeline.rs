@@ -1,6 +1,6 @@
 //! A run's events with checkpoints, for seeking to any step in both directions.
 
-use super::{Contradiction, Observer};
+use super::{Contradiction, Observer, Steps};
 use crate::body::StringLength;
 use crate::event::Event;
 use crate::world::World;
@@ -18,8 +18,7 @@ pub struct Timeline {
     /// about one clone of the state, and all checkpoints together stay within
     /// a few words per event even when the laid string grows with the run.
     checkpoints: Vec<(usize, Observer)>,
-    /// The event index of each crossing, in order.
-    crossings: Vec<usize>,
+    steps: Steps,
     /// The state after every event so far.
     head: Observer,
     /// When the next checkpoint is due (the weight is measured only then).
@@ -28,11 +27,15 @@ pub struct Timeline {
 
 impl Timeline {
     pub fn new(world: Arc<World>, length: StringLength) -> Timeline {
-        let head = Observer::new(world, length);
+        Timeline::starting(Observer::new(world, length))
+    }
+
+    /// An empty timeline from the state `head`, its first checkpoint.
+    fn starting(head: Observer) -> Timeline {
         Timeline {
             events: Vec::new(),
             checkpoints: vec![(0, head.clone())],
-            crossings: Vec::new(),
+            steps: Steps::default(),
             head,
             next_checkpoint: EVERY,
         }
@@ -41,12 +44,7 @@ impl Timeline {
     /// The timeline of a run of `choice`: a robot program's narration is
     /// advisory ([`Observer::advisory`]), a built-in's is checked.
     pub fn for_choice(world: Arc<World>, choice: &crate::algo::Choice) -> Timeline {
-        let mut t = Timeline::new(world, choice.string());
-        if choice.is_robot() {
-            t.head = t.head.advisory();
-            t.checkpoints = vec![(0, t.head.clone())];
-        }
-        t
+        Timeline::starting(Observer::for_choice(world, choice))
     }
 
     /// [`Timeline::from_events`] for a run of `choice`.
@@ -80,9 +78,7 @@ impl Timeline {
     /// Appends an event (e.g. as a live run produces it), checking it.
     pub fn push(&mut self, event: Event) -> Result<(), Contradiction> {
         self.head.apply(&event)?;
-        if event.is_crossing() {
-            self.crossings.push(self.events.len());
-        }
+        self.steps.push(&event);
         self.events.push(event);
         if self.events.len() >= self.next_checkpoint {
             let at = self.events.len();
@@ -117,33 +113,22 @@ impl Timeline {
 
     /// Crossings so far.
     pub fn crossing_count(&self) -> usize {
-        self.crossings.len()
+        self.steps.crossing_count()
     }
 
-    /// How many events are applied once crossing `k` (1-based) has been made;
-    /// `0` for k = 0, all events for k beyond the last crossing.
+    /// See [`Steps::events_through_crossing`].
     pub fn events_through_crossing(&self, k: usize) -> usize {
-        match k {
-            0 => 0,
-            k if k > self.crossings.len() => self.events.len(),
-            k => self.crossings[k - 1] + 1,
-        }
+        self.steps.events_through_crossing(k)
     }
 
-    /// The position of step k, as the stepper and `clew trace at` show it:
-    /// just before crossing k + 1, so with everything crossing k led to (a
-    /// rejection, an augmentation), or the end for the last step.
+    /// See [`Steps::step_position`].
     pub fn step_position(&self, k: usize) -> usize {
-        if k < self.crossings.len() {
-            self.crossings[k]
-        } else {
-            self.events.len()
-        }
+        self.steps.step_position(k)
     }
 
-    /// Crossings made within the first `applied` events.
+    /// See [`Steps::crossings_within`].
     pub fn crossings_within(&self, applied: usize) -> usize {
-        self.crossings.partition_point(|&i| i < applied)
+        self.steps.crossings_within(applied)
     }
 
     /// The checkpoint at or before `applied`.

@@ -257,18 +257,29 @@ impl Trace {
     fn build_timeline(&self, events: Vec<Event>) -> Result<Timeline, TraceError> {
         let choice = self.choice()?;
         let scenario = self.scenario()?;
-        let timeline = Timeline::from_events_of(scenario.world, &choice, events)
-            .map_err(|c| TraceError {
-                    event: Some(c.index),
-                    ..TraceError::memory(format!(
-                        "event {} (`{}`, after {} crossings) contradicts the scenario: {}; the trace was edited or is damaged: re-record it",
-                        c.index,
-                        codec::token(&c.event),
-                        c.crossings,
-                        c.message
-                    ))
-            })?;
-        let costs = timeline.head().body().costs();
+        let timeline =
+            Timeline::from_events_of(scenario.world, &choice, events).map_err(contradiction)?;
+        self.check_summary(timeline.head())?;
+        Ok(timeline)
+    }
+
+    /// What [`Trace::timeline`] checks (every event against the scenario,
+    /// the summary against the events), on one running state: no copy of
+    /// the events and no checkpoints, so `verify` holds no more than the
+    /// trace and one state.
+    pub fn check_events(&self) -> Result<(), TraceError> {
+        let choice = self.choice()?;
+        let scenario = self.scenario()?;
+        let mut state = crate::replay::Observer::for_choice(scenario.world, &choice);
+        for e in &self.events {
+            state.apply(e).map_err(contradiction)?;
+        }
+        self.check_summary(&state)
+    }
+
+    /// The summary against the state after every event.
+    fn check_summary(&self, head: &crate::replay::Observer) -> Result<(), TraceError> {
+        let costs = head.body().costs();
         if costs != self.summary.crossings || costs.total() != self.summary.total {
             return Err(TraceError::memory(format!(
                 "the summary says {} crossings ({}) but the events make {} ({}); the summary was edited: re-record the trace",
@@ -279,7 +290,7 @@ impl Trace {
             ))
             .about("summary"));
         }
-        let tested = timeline.head().activity().hypotheses_tested;
+        let tested = head.activity().hypotheses_tested;
         if tested != self.summary.hypotheses {
             return Err(TraceError::memory(format!(
                 "the summary says {} hypotheses but the events test {tested}; the summary was edited: re-record the trace",
@@ -287,6 +298,20 @@ impl Trace {
             ))
             .about("summary"));
         }
-        Ok(timeline)
+        Ok(())
+    }
+}
+
+/// A recorded event the scenario does not allow, as an error at that event.
+fn contradiction(c: crate::replay::Contradiction) -> TraceError {
+    TraceError {
+        event: Some(c.index),
+        ..TraceError::memory(format!(
+            "event {} (`{}`, after {} crossings) contradicts the scenario: {}; the trace was edited or is damaged: re-record it",
+            c.index,
+            codec::token(&c.event),
+            c.crossings,
+            c.message
+        ))
     }
 }

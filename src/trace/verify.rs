@@ -122,7 +122,7 @@ pub fn check_as(trace: &Trace, choice: &crate::algo::Choice) -> Result<Report, T
         Verdict::Diverged { step, .. } => Some(trace.crossings_before(*step as usize)),
         _ => None,
     };
-    let contradiction = trace.timeline().err();
+    let contradiction = trace.check_events().err();
     Ok(Report {
         verdict,
         crossings_before,
