@@ -18,6 +18,9 @@ pub enum Target {
     Table1,
     /// Beyond the paper: each algorithm beside its improved twin.
     Compare,
+    /// Beyond the paper's sizes: Figure 4's lattices, full and with holes,
+    /// to k = 64 (fixed-epsilon and the other O(m²n) walks to 40); not in `all`.
+    Scaling,
     All,
     /// Join the shard files of `--shard` runs (in the directories given)
     /// into the files one unsharded run writes.
@@ -31,7 +34,9 @@ error over --graphs lattices per size), fig5 (bounded with growing string length
 lattices with holes, against circumference), table1 (the paper's bounds beside exponents fitted \
 to the Figure 4 series), compare (beyond the paper: each algorithm beside its improved twin on \
 the fig4a, fig4b and fig5 worlds, with the ratio of crossings; one row per world and \
-pair), or all of them.\n\n\
+pair), or all of them. scaling (not part of all) runs the Figure 4 lattices past the paper's \
+sizes, to k = 64, for every algorithm, refits Table I's exponents on the larger sizes and asks \
+where fixed-epsilon* stops beating movable-epsilon; it takes long, and --shard splits it.\n\n\
 Each experiment writes NAME.csv (one row per run), NAME.svg (the plot) and NAME.md (a summary \
 table) into --out. Re-running an experiment is how its results are refreshed, but existing files \
 are only replaced with --force. Every run is checked against its world; a wrong map fails the \
@@ -43,11 +48,11 @@ pub struct ExperimentArgs {
     /// Which experiment.
     #[arg(value_enum)]
     which: Target,
-    /// Lattices per size (fig4b) and in fig5 [default: 30; --quick: 4].
+    /// Lattices per size (fig4b) and in fig5 [default: 30; scaling: 10; --quick: 4].
     #[arg(long)]
     graphs: Option<usize>,
     /// Lattice sides k, as a list and/or inclusive ranges: 3..20 or 3,5,8
-    /// [default: 3..20; --quick: 3..7].
+    /// [default: 3..20; scaling: 3..20 then steps to 64; --quick: 3..7].
     #[arg(long, value_delimiter = ',')]
     sizes: Option<Vec<String>>,
     /// Output directory.
@@ -65,7 +70,8 @@ pub struct ExperimentArgs {
     /// Replace existing result files in --out.
     #[arg(long)]
     force: bool,
-    /// Largest k for fixed-epsilon, whose cost grows as m²n [default: 20; --quick: 6].
+    /// Largest k for fixed-epsilon, whose cost grows as m²n (in scaling, also
+    /// fixed-epsilon+ and fixed-marker) [default: 20; scaling: 40; --quick: 6].
     #[arg(long)]
     fixed_max_k: Option<usize>,
     /// fig5 string lengths (list and/or ranges) [default: 1..10, then steps up to past the
@@ -77,7 +83,8 @@ pub struct ExperimentArgs {
     fig5_size: Option<usize>,
     /// Only these Figure 4 series (comma-separated): fixed-epsilon,
     /// movable-epsilon, circumference, knots-door, knots-vertex, and the
-    /// pebbles marker and fixed-marker.
+    /// pebbles marker and fixed-marker; scaling also takes knots-greedy,
+    /// fixed-epsilon+, fixed-epsilon*, movable-epsilon+ and circumference+.
     #[arg(long, value_delimiter = ',')]
     algorithms: Option<Vec<String>>,
     /// Fail a run that needs more crossings than this.
@@ -132,9 +139,25 @@ fn numbers(items: &[String], flag: &str) -> Result<Vec<u64>, Failure> {
     Ok(out)
 }
 
+/// The experiments a target runs.
+fn targets(which: Target) -> Vec<Which> {
+    match which {
+        Target::Fig4a => vec![Which::Fig4a],
+        Target::Fig4b => vec![Which::Fig4b],
+        Target::Fig5 => vec![Which::Fig5],
+        Target::Table1 => vec![Which::Table1],
+        Target::Compare => vec![Which::Compare],
+        Target::Scaling => vec![Which::Scaling],
+        Target::All => Which::ALL.to_vec(),
+        Target::Merge => Vec::new(),
+    }
+}
+
 fn config(args: &ExperimentArgs) -> Result<Config, Failure> {
     let mut cfg = if args.quick {
         Config::quick()
+    } else if args.which == Target::Scaling {
+        Config::scaling()
     } else {
         Config::paper()
     };
@@ -176,7 +199,7 @@ fn config(args: &ExperimentArgs) -> Result<Config, Failure> {
             Target::Fig4a | Target::Fig4b | Target::Fig5 | Target::All
         ) {
             return Err(Failure::input(
-                "--robot adds a series to fig4a, fig4b and fig5 (and so to `all`); table1 and compare take none",
+                "--robot adds a series to fig4a, fig4b and fig5 (and so to `all`); table1, compare and scaling take none",
             ));
         }
         let oracle = args.robot.oracle.as_deref().unwrap_or("none");
@@ -223,7 +246,8 @@ fn config(args: &ExperimentArgs) -> Result<Config, Failure> {
             choice,
         });
     }
-    cfg.validate().map_err(Failure::input)?;
+    cfg.validate_for(&targets(args.which))
+        .map_err(Failure::input)?;
     Ok(cfg)
 }
 
@@ -298,15 +322,7 @@ pub fn run(args: ExperimentArgs) -> CliResult {
         }
         cfg.rows = Rows::shard(shard);
     }
-    let which: Vec<Which> = match args.which {
-        Target::Fig4a => vec![Which::Fig4a],
-        Target::Fig4b => vec![Which::Fig4b],
-        Target::Fig5 => vec![Which::Fig5],
-        Target::Table1 => vec![Which::Table1],
-        Target::Compare => vec![Which::Compare],
-        Target::All => Which::ALL.to_vec(),
-        Target::Merge => unreachable!("merge returned above"),
-    };
+    let which = targets(args.which);
     if let Some(shard) = shard {
         return run_shard(&args, &cfg, shard, &which);
     }

@@ -140,6 +140,33 @@ pub fn run(cfg: &Config, holed: bool, progress: OnProgress) -> Result<Fig4, Erro
     })
 }
 
+/// Mean cost (with its standard error), n and m per size k of `runs`,
+/// sizes ascending.
+pub fn levels(runs: &[&Row]) -> Vec<Level> {
+    let mut sizes: Vec<usize> = runs.iter().map(|r| r.rows).collect();
+    sizes.sort_unstable();
+    sizes.dedup();
+    sizes
+        .into_iter()
+        .map(|k| {
+            let at: Vec<&Row> = runs.iter().copied().filter(|r| r.rows == k).collect();
+            let costs: Vec<f64> = at.iter().map(|r| r.total() as f64).collect();
+            let (mean, se) = mean_se(&costs);
+            let avg = |f: fn(&Row) -> usize| {
+                at.iter().map(|r| f(r) as f64).sum::<f64>() / at.len() as f64
+            };
+            Level {
+                k,
+                runs: at.len(),
+                n: avg(|r| r.n),
+                m: avg(|r| r.m),
+                mean,
+                se,
+            }
+        })
+        .collect()
+}
+
 impl Fig4 {
     pub fn which(&self) -> Which {
         if self.holed {
@@ -152,37 +179,12 @@ impl Fig4 {
     /// Mean cost per size for `algorithm` over its finished runs, sizes
     /// ascending.
     pub fn series(&self, algorithm: &str) -> Vec<Level> {
-        let mut sizes: Vec<usize> = self
+        let runs: Vec<&Row> = self
             .rows
             .iter()
             .filter(|r| r.algorithm == algorithm && r.correct)
-            .map(|r| r.rows)
             .collect();
-        sizes.sort_unstable();
-        sizes.dedup();
-        sizes
-            .into_iter()
-            .map(|k| {
-                let runs: Vec<&Row> = self
-                    .rows
-                    .iter()
-                    .filter(|r| r.algorithm == algorithm && r.rows == k && r.correct)
-                    .collect();
-                let costs: Vec<f64> = runs.iter().map(|r| r.total() as f64).collect();
-                let (mean, se) = mean_se(&costs);
-                let avg = |f: fn(&Row) -> usize| {
-                    runs.iter().map(|r| f(r) as f64).sum::<f64>() / runs.len() as f64
-                };
-                Level {
-                    k,
-                    runs: runs.len(),
-                    n: avg(|r| r.n),
-                    m: avg(|r| r.m),
-                    mean,
-                    se,
-                }
-            })
-            .collect()
+        levels(&runs)
     }
 
     /// The paper's series, then the pebbles.

@@ -17,6 +17,7 @@ mod fig5;
 mod files;
 mod plot;
 mod record;
+mod scaling;
 mod shard;
 mod stats;
 mod table1;
@@ -28,6 +29,7 @@ pub use fig5::Fig5;
 pub use files::{Output, check_all, existing, write_all};
 pub use plot::{Chart, Point, Series};
 pub use record::{HEADER, Row, lattice_spec, parse_csv, write_csv};
+pub use scaling::{CROSSOVER, Curve, SCALING_SERIES, Scaling};
 pub use shard::{Rows, Shard, merge as merge_shards, shard_file};
 pub use stats::{loglog_slope, mean_se};
 pub use table1::{Fit, Table1};
@@ -41,6 +43,9 @@ pub enum Which {
     Table1,
     /// Beyond the paper: each algorithm beside its improved twin.
     Compare,
+    /// Beyond the paper's sizes: Figure 4's lattices to k = 64. Not part
+    /// of `all`, which reproduces the paper.
+    Scaling,
 }
 
 impl Which {
@@ -52,6 +57,16 @@ impl Which {
         Which::Compare,
     ];
 
+    /// Every experiment, those of `all` and the rest.
+    pub const EVERY: [Which; 6] = [
+        Which::Fig4a,
+        Which::Fig4b,
+        Which::Fig5,
+        Which::Table1,
+        Which::Compare,
+        Which::Scaling,
+    ];
+
     pub fn name(self) -> &'static str {
         match self {
             Which::Fig4a => "fig4a",
@@ -59,11 +74,22 @@ impl Which {
             Which::Fig5 => "fig5",
             Which::Table1 => "table1",
             Which::Compare => "compare",
+            Which::Scaling => "scaling",
         }
     }
 
     /// The files the experiment writes into the output directory.
     pub fn outputs(self) -> Vec<String> {
+        if self == Which::Scaling {
+            return [
+                "scaling.csv",
+                "scaling.svg",
+                "scaling-ratio.svg",
+                "scaling.md",
+            ]
+            .map(String::from)
+            .to_vec();
+        }
         ["csv", "svg", "md"]
             .iter()
             .map(|ext| format!("{}.{ext}", self.name()))
@@ -141,6 +167,20 @@ impl Config {
         }
     }
 
+    /// The sweep of `experiment scaling`: every k of the paper, then steps
+    /// to 64 (fixed-epsilon and the other O(m²n) walks to 40), with fewer
+    /// graphs per size than the paper, as the large sizes dominate.
+    pub fn scaling() -> Config {
+        Config {
+            sizes: (3..=20)
+                .chain([22, 24, 26, 28, 30, 32, 36, 40, 44, 48, 52, 56, 60, 64])
+                .collect(),
+            graphs: 10,
+            fixed_max_k: 40,
+            ..Config::paper()
+        }
+    }
+
     /// A small sweep that finishes in seconds.
     pub fn quick() -> Config {
         Config {
@@ -185,22 +225,57 @@ impl Config {
         {
             return Err("--lengths needs string lengths of at least 1".into());
         }
-        if let Some(names) = &self.algorithms
-            && let Some(bad) = names
-                .iter()
-                .find(|n| !FIG4_ALGORITHMS.contains(&n.as_str()) && !PEBBLES.contains(&n.as_str()))
-        {
-            return Err(format!(
-                "`{bad}` is not a Figure 4 algorithm; choose from {}, {}",
-                FIG4_ALGORITHMS.join(", "),
-                PEBBLES.join(", ")
-            ));
-        }
         Ok(())
+    }
+
+    /// [`Config::validate`], and `--algorithms` names series that `which`
+    /// runs: Figure 4's (with the pebbles), or for `scaling` its own.
+    pub fn validate_for(&self, which: &[Which]) -> Result<(), String> {
+        self.validate()?;
+        let Some(names) = &self.algorithms else {
+            return Ok(());
+        };
+        let (known, what): (Vec<&str>, &str) = if which == [Which::Scaling] {
+            (
+                SCALING_SERIES.iter().map(|s| s.algorithm).collect(),
+                "a scaling",
+            )
+        } else {
+            (
+                FIG4_ALGORITHMS.iter().chain(&PEBBLES).copied().collect(),
+                "a Figure 4",
+            )
+        };
+        match names.iter().find(|n| !known.contains(&n.as_str())) {
+            Some(bad) => Err(format!(
+                "`{}` is not {what} algorithm; choose from {}",
+                crate::text::echo(bad),
+                known.join(", ")
+            )),
+            None => Ok(()),
+        }
     }
 
     /// A one-line description of the sweep, for summaries.
     pub fn describe(&self) -> String {
+        format!(
+            "{}; Figure 5 on {s}x{s}",
+            self.describe_lattices(),
+            s = self.fig5_size
+        ) + &self
+            .robot
+            .map(|r| {
+                format!(
+                    "; the robot program `{}` as a series ({})",
+                    r.name,
+                    r.choice.label()
+                )
+            })
+            .unwrap_or_default()
+    }
+
+    /// The lattice part of [`Config::describe`], for sweeps without Figure 5.
+    pub fn describe_lattices(&self) -> String {
         let sizes = match (self.sizes.first(), self.sizes.last()) {
             (Some(a), Some(b)) if self.sizes.len() == b - a + 1 => format!("k = {a}..={b}"),
             _ => format!(
@@ -213,24 +288,13 @@ impl Config {
             ),
         };
         format!(
-            "{sizes}; {} graphs per size with {} % holes (seeds {}..={}); fixed-epsilon for k <= {}; \
-             Figure 5 on {s}x{s}",
+            "{sizes}; {} graphs per size with {} % holes (seeds {}..={}); fixed-epsilon for k <= {}",
             self.graphs,
             self.holes * 100.0,
             self.seed,
             self.seed.wrapping_add(self.graphs as u64 - 1),
             self.fixed_max_k,
-            s = self.fig5_size,
-        ) + &self
-            .robot
-            .map(|r| {
-                format!(
-                    "; the robot program `{}` as a series ({})",
-                    r.name,
-                    r.choice.label()
-                )
-            })
-            .unwrap_or_default()
+        )
     }
 }
 
@@ -289,7 +353,7 @@ pub struct Report {
 /// Runs one experiment. `table1` runs Figure 4a and 4b itself (without
 /// writing their files); use [`run_all`] to share them.
 pub fn run(which: Which, cfg: &Config, progress: OnProgress) -> Result<Report, Error> {
-    cfg.validate().map_err(Error::Config)?;
+    cfg.validate_for(&[which]).map_err(Error::Config)?;
     match which {
         Which::Fig4a => fig4::run(cfg, false, progress)?.report(cfg),
         Which::Fig4b => fig4::run(cfg, true, progress)?.report(cfg),
@@ -300,6 +364,7 @@ pub fn run(which: Which, cfg: &Config, progress: OnProgress) -> Result<Report, E
             Table1::from_fig4(&a, &b).report(cfg)
         }
         Which::Compare => compare::run(cfg, progress)?.report(cfg),
+        Which::Scaling => scaling::run(cfg, progress)?.report(cfg),
     }
 }
 
@@ -310,7 +375,7 @@ pub fn run_all(
     progress: OnProgress,
     done: &mut dyn FnMut(&Report) -> Result<(), Error>,
 ) -> Result<Vec<Report>, Error> {
-    cfg.validate().map_err(Error::Config)?;
+    cfg.validate_for(&Which::ALL).map_err(Error::Config)?;
     let a = fig4::run(cfg, false, progress)?;
     let ra = a.report(cfg)?;
     done(&ra)?;

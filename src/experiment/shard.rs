@@ -230,7 +230,7 @@ pub fn merge(files: &[(String, String)]) -> Result<(Vec<Which>, Config), String>
     let which = match first.which.as_str() {
         "all" => Which::ALL.to_vec(),
         name => vec![
-            Which::ALL
+            Which::EVERY
                 .into_iter()
                 .find(|w| w.name() == name)
                 .ok_or_else(|| format!("{first_origin}: line 1: unknown series `{name}`"))?,

@@ -36,7 +36,7 @@ fn files(dir: &Path) -> Vec<(String, Vec<u8>)> {
 
 #[test]
 fn merged_shards_are_the_unsharded_bytes() {
-    for (series, n) in [("all", 3), ("fig5", 2), ("fig4b", 4)] {
+    for (series, n) in [("all", 3), ("fig5", 2), ("fig4b", 4), ("scaling", 3)] {
         let dir = tempfile::tempdir().unwrap();
         let d = dir.path();
         let (code, err) = clew(d, &["experiment", series, "--quick", "--out", "whole"]);

@@ -24,6 +24,7 @@ mod body_string;
 mod distinguish;
 mod distinguish_cli;
 mod experiment;
+mod experiment_scaling;
 mod experiment_shard;
 mod export_cli;
 mod harden_cli;
