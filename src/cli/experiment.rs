@@ -36,7 +36,8 @@ to the Figure 4 series), compare (beyond the paper: each algorithm beside its im
 the fig4a, fig4b and fig5 worlds, with the ratio of crossings; one row per world and \
 pair), or all of them. scaling (not part of all) runs the Figure 4 lattices past the paper's \
 sizes, to k = 64, for every algorithm, refits Table I's exponents on the larger sizes and asks \
-where fixed-epsilon* stops beating movable-epsilon; it takes long, and --shard splits it.\n\n\
+where fixed-epsilon* stops beating movable-epsilon (NAME.md answers; also NAME-ratio.svg); \
+it takes minutes, and --shard splits it.\n\n\
 Each experiment writes NAME.csv (one row per run), NAME.svg (the plot) and NAME.md (a summary \
 table) into --out. Re-running an experiment is how its results are refreshed, but existing files \
 are only replaced with --force. Every run is checked against its world; a wrong map fails the \
@@ -48,11 +49,11 @@ pub struct ExperimentArgs {
     /// Which experiment.
     #[arg(value_enum)]
     which: Target,
-    /// Lattices per size (fig4b) and in fig5 [default: 30; scaling: 10; --quick: 4].
+    /// Lattices with holes per size (fig4b, scaling) and in fig5 [default: 30; --quick: 4].
     #[arg(long)]
     graphs: Option<usize>,
     /// Lattice sides k, as a list and/or inclusive ranges: 3..20 or 3,5,8
-    /// [default: 3..20; scaling: 3..20 then steps to 64; --quick: 3..7].
+    /// [default: 3..20; scaling: 3..32,36,40,...,64; --quick: 3..7].
     #[arg(long, value_delimiter = ',')]
     sizes: Option<Vec<String>>,
     /// Output directory.

@@ -4,7 +4,7 @@
 
 use super::exec::{Job, Lattice, build_all, choose, execute, execute_everywhere};
 use super::fig5::auto_lengths;
-use super::plot::{Chart, Point, Series};
+use super::plot::{Chart, Legend, Point, Series};
 use super::record::Row;
 use super::stats::mean_se;
 use super::{Config, Error, OnProgress, Output, Progress, Report, Which};
@@ -358,7 +358,7 @@ impl Compare {
             series,
             hlines: vec![("equal cost".into(), 1.0)],
             vlines: Vec::new(),
-            legend_right: false,
+            legend: Legend::UpperLeft,
         }
     }
 

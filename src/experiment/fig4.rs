@@ -2,7 +2,7 @@
 //! holes, `graphs` lattices per size (mean and standard error).
 
 use super::exec::{Job, Lattice, build_all, choose, execute};
-use super::plot::{Chart, Point, Series};
+use super::plot::{Chart, Legend, Point, Series};
 use super::record::{Row, write_csv};
 use super::stats::mean_se;
 use super::{Config, Error, OnProgress, Output, Progress, Report, Which};
@@ -250,7 +250,7 @@ impl Fig4 {
             series,
             hlines: Vec::new(),
             vlines: Vec::new(),
-            legend_right: false,
+            legend: Legend::UpperLeft,
         }
     }
 

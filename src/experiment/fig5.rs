@@ -10,7 +10,7 @@
 
 use super::exec::{Job, Lattice, build_all, choose, execute, execute_everywhere};
 use super::fig4::fmt_count;
-use super::plot::{Chart, Point, Series};
+use super::plot::{Chart, Legend, Point, Series};
 use super::record::{Row, write_csv};
 use super::stats::mean_se;
 use super::{Config, Error, OnProgress, Output, Progress, Report, Which};
@@ -348,7 +348,7 @@ impl Fig5 {
             .collect(),
             hlines: vec![(format!("circumference (mean {})", fmt_count(c.round())), c)],
             vlines,
-            legend_right: true,
+            legend: Legend::UpperRight,
         }
     }
 

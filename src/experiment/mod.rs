@@ -27,7 +27,7 @@ pub use exec::Lattice;
 pub use fig4::{FIG4_ALGORITHMS, Fig4, PEBBLES};
 pub use fig5::Fig5;
 pub use files::{Output, check_all, existing, write_all};
-pub use plot::{Chart, Point, Series};
+pub use plot::{Chart, Legend, Point, Series};
 pub use record::{HEADER, Row, lattice_spec, parse_csv, write_csv};
 pub use scaling::{CROSSOVER, Curve, SCALING_SERIES, Scaling};
 pub use shard::{Rows, Shard, merge as merge_shards, shard_file};
@@ -167,15 +167,13 @@ impl Config {
         }
     }
 
-    /// The sweep of `experiment scaling`: every k of the paper, then steps
-    /// to 64 (fixed-epsilon and the other O(m²n) walks to 40), with fewer
-    /// graphs per size than the paper, as the large sizes dominate.
+    /// The sweep of `experiment scaling`: every k to 32, so that a
+    /// crossover is found to the size, then steps of 4 to 64 (the O(m²n)
+    /// walks to 40), on the paper's 30 graphs per size: at the paper's
+    /// sizes its runs are those of Figure 4a and 4b.
     pub fn scaling() -> Config {
         Config {
-            sizes: (3..=20)
-                .chain([22, 24, 26, 28, 30, 32, 36, 40, 44, 48, 52, 56, 60, 64])
-                .collect(),
-            graphs: 10,
+            sizes: (3..=32).chain((36..=64).step_by(4)).collect(),
             fixed_max_k: 40,
             ..Config::paper()
         }

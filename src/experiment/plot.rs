@@ -44,8 +44,17 @@ pub struct Chart {
     pub series: Vec<Series>,
     pub hlines: Vec<(String, f64)>,
     pub vlines: Vec<(String, f64)>,
-    /// Put the legend top right (for falling curves) instead of top left.
-    pub legend_right: bool,
+    pub legend: Legend,
+}
+
+/// Where the legend goes: the corner the curves leave free.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Legend {
+    UpperLeft,
+    /// For falling curves.
+    UpperRight,
+    /// For rising curves that fill the top left.
+    LowerRight,
 }
 
 pub const PALETTE: [RGBColor; 8] = [
@@ -262,10 +271,10 @@ impl Chart {
                 }
                 $chart
                     .configure_series_labels()
-                    .position(if self.legend_right {
-                        SeriesLabelPosition::UpperRight
-                    } else {
-                        SeriesLabelPosition::UpperLeft
+                    .position(match self.legend {
+                        Legend::UpperLeft => SeriesLabelPosition::UpperLeft,
+                        Legend::UpperRight => SeriesLabelPosition::UpperRight,
+                        Legend::LowerRight => SeriesLabelPosition::LowerRight,
                     })
                     .label_font(("sans-serif", 14))
                     .background_style(WHITE.mix(0.85))

@@ -10,41 +10,45 @@
 
 use super::exec::{Job, Lattice, build_all, choose, execute};
 use super::fig4::{Level, levels};
-use super::plot::{Chart, Point, Series};
+use super::plot::{Chart, Legend, Point, Series};
 use super::record::{Row, write_csv};
 use super::stats::loglog_slope;
 use super::{Config, Error, OnProgress, Output, Progress, Report, Which};
 
 /// One series: its algorithm, the exponent its bound predicts on lattices
 /// (m ≈ 2n), and whether it is an O(m²n) walk that stops at
-/// `--fixed-max-k`. The paper's strings first, in Figure 4's order.
+/// `--fixed-max-k`, and whether it is plotted (twelve curves in one chart
+/// cannot be told apart; every series is in the CSV and the Markdown). The
+/// paper's strings first, in Figure 4's order and colours.
 pub struct Curve {
     pub algorithm: &'static str,
     pub expected: f64,
     pub capped: bool,
+    pub plotted: bool,
 }
 
-const fn s(algorithm: &'static str, expected: f64, capped: bool) -> Curve {
+const fn s(algorithm: &'static str, expected: f64, capped: bool, plotted: bool) -> Curve {
     Curve {
         algorithm,
         expected,
         capped,
+        plotted,
     }
 }
 
 pub const SCALING_SERIES: [Curve; 12] = [
-    s("fixed-epsilon", 3.0, true),
-    s("movable-epsilon", 2.0, false),
-    s("circumference", 2.0, false),
-    s("knots-door", 1.0, false),
-    s("knots-vertex", 1.0, false),
-    s("knots-greedy", 1.0, false),
-    s("fixed-epsilon+", 3.0, true),
-    s("fixed-epsilon*", 3.0, false),
-    s("movable-epsilon+", 2.0, false),
-    s("circumference+", 2.0, false),
-    s("marker", 2.0, false),
-    s("fixed-marker", 3.0, true),
+    s("fixed-epsilon", 3.0, true, true),
+    s("movable-epsilon", 2.0, false, true),
+    s("circumference", 2.0, false, true),
+    s("knots-door", 1.0, false, true),
+    s("knots-vertex", 1.0, false, true),
+    s("fixed-epsilon*", 3.0, false, true),
+    s("knots-greedy", 1.0, false, true),
+    s("fixed-epsilon+", 3.0, true, false),
+    s("movable-epsilon+", 2.0, false, false),
+    s("circumference+", 2.0, false, false),
+    s("marker", 2.0, false, false),
+    s("fixed-marker", 3.0, true, false),
 ];
 
 /// The pair whose crossover the experiment looks for.
@@ -217,7 +221,8 @@ impl Scaling {
     /// with holes dashed.
     pub fn chart(&self, cfg: &Config) -> Chart {
         let mut series = Vec::new();
-        for (i, s) in self.present().into_iter().enumerate() {
+        let plotted = self.present().into_iter().filter(|s| s.plotted);
+        for (i, s) in plotted.enumerate() {
             for holed in [false, true] {
                 let points = self
                     .levels(s.algorithm, holed)
@@ -240,7 +245,7 @@ impl Scaling {
         }
         Chart {
             title: format!(
-                "Past the paper's sizes: crossings per edge (full solid, {} % holes dashed)",
+                "Crossings per edge, past k = 20 (full solid, {} % holes dashed)",
                 cfg.holes * 100.0
             ),
             x_label: "lattice side k (k × k vertices)".into(),
@@ -249,8 +254,11 @@ impl Scaling {
             log_y: true,
             series,
             hlines: Vec::new(),
-            vlines: vec![(format!("k = {PAPER_MAX_K}, the paper's largest"), 20.0)],
-            legend_right: false,
+            vlines: vec![(
+                format!("k = {PAPER_MAX_K}, the paper's largest"),
+                PAPER_MAX_K as f64,
+            )],
+            legend: Legend::UpperRight,
         }
     }
 
@@ -277,15 +285,19 @@ impl Scaling {
             })
             .collect();
         Chart {
-            title: format!("{} over {}: cost ratio", CROSSOVER.0, CROSSOVER.1),
+            title: format!(
+                "{a} over {b}: cost ratio (below 1, {a} is the cheaper)",
+                a = CROSSOVER.0,
+                b = CROSSOVER.1
+            ),
             x_label: "lattice side k (k × k vertices)".into(),
             y_label: "cost ratio".into(),
             log_x: false,
             log_y: false,
             series,
             hlines: vec![("equal cost".into(), 1.0)],
-            vlines: vec![(format!("k = {PAPER_MAX_K}"), 20.0)],
-            legend_right: false,
+            vlines: vec![(format!("k = {PAPER_MAX_K}"), PAPER_MAX_K as f64)],
+            legend: Legend::UpperLeft,
         }
     }
 

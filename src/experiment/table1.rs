@@ -8,7 +8,7 @@
 
 use super::fig4::Fig4;
 use super::fig4::{FIG4_ALGORITHMS, Level};
-use super::plot::{Chart, Point, Series};
+use super::plot::{Chart, Legend, Point, Series};
 use super::record::Row;
 use super::stats::{loglog_fit, loglog_slope};
 use super::{Config, Error, Output, Report, Which};
@@ -192,7 +192,7 @@ impl Table1 {
             series,
             hlines: Vec::new(),
             vlines: Vec::new(),
-            legend_right: false,
+            legend: Legend::UpperLeft,
         }
     }
 

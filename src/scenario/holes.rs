@@ -79,9 +79,11 @@ impl Holes {
 
 /// Draws to try before giving up: 10 000, fewer on big lattices so that a
 /// hopeless request (large lattices with many holes are almost never
-/// connected) fails within about 2 × 10^7 cell visits instead of spinning.
+/// connected) fails within about 5 × 10^7 cell visits (about a second) instead
+/// of spinning. A larger budget only turns a failure into a world: every draw
+/// that succeeded before succeeds the same.
 pub fn max_attempts(n: usize) -> usize {
-    (20_000_000 / n.max(1)).clamp(4, 10_000)
+    (50_000_000 / n.max(1)).clamp(4, 10_000)
 }
 
 fn connected(rows: usize, cols: usize, present: &[bool]) -> bool {

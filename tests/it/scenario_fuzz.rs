@@ -245,7 +245,7 @@ fn absurd_sizes_are_refused_at_once() {
     .unwrap_err();
     assert!(
         e.message
-            .contains("no connected lattice found in 222 draws"),
+            .contains("no connected lattice found in 555 draws"),
         "{e}"
     );
 }
