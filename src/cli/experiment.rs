@@ -35,7 +35,8 @@ lattices with holes, against circumference), table1 (the paper's bounds beside e
 to the Figure 4 series), compare (beyond the paper: each algorithm beside its improved twin on \
 the fig4a, fig4b and fig5 worlds, with the ratio of crossings; one row per world and \
 pair), or all of them. scaling (not part of all) runs the Figure 4 lattices past the paper's \
-sizes, to k = 64, for every algorithm, refits Table I's exponents on the larger sizes and asks \
+sizes, to k = 64, for its twelve lattice series (every Figure 4 algorithm, knots-greedy, \
+fixed-epsilon*, the + twins of the ε strings and circumference, the pebbles), refits Table I's exponents on the larger sizes and asks \
 where fixed-epsilon* stops beating movable-epsilon (NAME.md answers; also NAME-ratio.svg); \
 it takes minutes, and --shard splits it.\n\n\
 Each experiment writes NAME.csv (one row per run), NAME.svg (the plot) and NAME.md (a summary \
@@ -53,7 +54,7 @@ pub struct ExperimentArgs {
     #[arg(long)]
     graphs: Option<usize>,
     /// Lattice sides k, as a list and/or inclusive ranges: 3..20 or 3,5,8
-    /// [default: 3..20; scaling: 3..32,36,40,...,64; --quick: 3..7].
+    /// [default: 3..20; scaling: 3..32,36,40,44,48,52,56,60,64; --quick: 3..7].
     #[arg(long, value_delimiter = ',')]
     sizes: Option<Vec<String>>,
     /// Output directory.
@@ -127,7 +128,12 @@ fn numbers(items: &[String], flag: &str) -> Result<Vec<u64>, Failure> {
                     a.parse().map_err(|_| bad(item))?,
                     b.parse().map_err(|_| bad(item))?,
                 );
-                if a > b || b - a > 10_000 {
+                if a > b {
+                    return Err(Failure::input(format!(
+                        "{flag} `{item}` runs backwards; write {flag} {b}..{a}"
+                    )));
+                }
+                if b - a > 10_000 {
                     return Err(bad(item));
                 }
                 out.extend(a..=b);
@@ -254,7 +260,9 @@ fn config(args: &ExperimentArgs) -> Result<Config, Failure> {
 
 fn failure(e: Error) -> Failure {
     match e {
-        Error::Config(_) => Failure::input(e),
+        // A lattice the options cannot build (too many holes to stay
+        // connected) is bad input: other sizes or seeds are the fix.
+        Error::Config(_) | Error::Build { .. } => Failure::input(e),
         _ => Failure::failed(e),
     }
 }

@@ -195,7 +195,12 @@ impl Config {
         if self.sizes.is_empty() {
             return Err("--sizes is empty; give lattice sides such as 3..20".into());
         }
-        if let Some(&k) = self.sizes.iter().find(|&&k| !(2..=200).contains(&k)) {
+        // The extreme side, so that `3..300` is refused for its 300, not 201.
+        let (lo, hi) = (
+            self.sizes.iter().copied().min().unwrap_or(2),
+            self.sizes.iter().copied().max().unwrap_or(2),
+        );
+        if let Some(k) = [hi, lo].into_iter().find(|k| !(2..=200).contains(k)) {
             return Err(format!(
                 "lattice side {k} is out of range; --sizes takes sides from 2 to 200"
             ));

@@ -349,7 +349,9 @@ impl Scaling {
              means, and on how many worlds {a} was the cheaper).\n\n"
         ));
         for holed in [false, true] {
+            let measured = !self.ratios(a, b, holed).is_empty();
             let answer = match self.crossover(holed) {
+                _ if !measured => format!("not measured: the sweep did not run both {a} and {b}"),
                 Some(k) => format!("from k = {k} on, {a} costs at least as much as {b}"),
                 None => format!("{a} stays cheaper than {b} at every size measured"),
             };
@@ -377,8 +379,9 @@ impl Scaling {
         let stopped = self.rows.iter().filter(|r| !r.correct).count();
         if stopped > 0 {
             md.push_str(&format!(
-                "\n{stopped} pebble runs stopped because the pebble cannot tell doors apart; \
-                 they are left out of the means and fits (correct = false in the CSV).\n"
+                "\n{stopped} pebble {} stopped because the pebble cannot tell doors apart; \
+                 left out of the means and fits (correct = false in the CSV).\n",
+                if stopped == 1 { "run" } else { "runs" }
             ));
         }
         let capped: Vec<&str> = SCALING_SERIES

@@ -221,11 +221,16 @@ pub fn merge(files: &[(String, String)]) -> Result<(Vec<Which>, Config), String>
         .map(|i| format!("{}/{count}", i + 1))
         .collect();
     if !missing.is_empty() {
-        return Err(format!(
-            "shard {} missing: run `clew experiment {} --shard I/{count}` for it with the same options",
-            missing.join(", "),
-            first.which
-        ));
+        let which = &first.which;
+        return Err(match missing.as_slice() {
+            [one] => format!(
+                "shard {one} missing: run `clew experiment {which} --shard {one}` with the same options"
+            ),
+            _ => format!(
+                "shards {} missing: run `clew experiment {which} --shard I/{count}` for each with the same options",
+                missing.join(", ")
+            ),
+        });
     }
     let which = match first.which.as_str() {
         "all" => Which::ALL.to_vec(),

@@ -199,3 +199,54 @@ fn algorithms_are_checked_against_the_experiments_own_series() {
         "a refused sweep writes nothing"
     );
 }
+
+#[test]
+fn bad_sizes_and_unbuildable_worlds_are_one_line_and_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let cases: [(&[&str], &str); 3] = [
+        (&["--sizes", "3..300"], "lattice side 300 is out of range"),
+        (
+            &["--sizes", "7..3"],
+            "`7..3` runs backwards; write --sizes 3..7",
+        ),
+        // 20 % holes leave an 80 × 80 lattice connected too rarely.
+        (
+            &[
+                "--sizes",
+                "80",
+                "--graphs",
+                "1",
+                "--algorithms",
+                "knots-door",
+            ],
+            "cannot build lattice 80x80 holes 0.2 (seed 1)",
+        ),
+    ];
+    for (extra, want) in cases {
+        let mut args = vec!["experiment", "scaling"];
+        args.extend(extra);
+        let (code, err) = clew(d, &args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(want), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+    }
+    let (code, _) = clew(
+        d,
+        &[
+            "experiment",
+            "scaling",
+            "--quick",
+            "--algorithms",
+            "knots-door",
+            "--out",
+            "k",
+        ],
+    );
+    assert_eq!(code, 0);
+    let md = std::fs::read_to_string(d.join("k/scaling.md")).unwrap();
+    assert!(
+        md.contains("Full lattices: not measured: the sweep did not run both"),
+        "no answer without both series: {md}"
+    );
+}

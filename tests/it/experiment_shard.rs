@@ -159,7 +159,10 @@ fn incomplete_or_mixed_slices_are_refused_with_exit_2() {
         0
     );
     let cases: [(&[&str], &str); 5] = [
-        (&["experiment", "merge", "p1"], "shard 2/2 missing"),
+        (
+            &["experiment", "merge", "p1"],
+            "shard 2/2 missing: run `clew experiment fig4a --shard 2/2`",
+        ),
         (
             &["experiment", "merge", "p1", "p2", "other"],
             "another sweep",
