@@ -359,6 +359,7 @@ impl Compare {
             hlines: vec![("equal cost".into(), 1.0)],
             vlines: Vec::new(),
             legend: Legend::UpperLeft,
+            headroom: 1.5,
         }
     }
 

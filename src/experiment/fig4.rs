@@ -251,6 +251,7 @@ impl Fig4 {
             hlines: Vec::new(),
             vlines: Vec::new(),
             legend: Legend::UpperLeft,
+            headroom: 1.5,
         }
     }
 

@@ -349,6 +349,7 @@ impl Fig5 {
             hlines: vec![(format!("circumference (mean {})", fmt_count(c.round())), c)],
             vlines,
             legend: Legend::UpperRight,
+            headroom: 1.5,
         }
     }
 

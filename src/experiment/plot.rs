@@ -45,6 +45,9 @@ pub struct Chart {
     pub hlines: Vec<(String, f64)>,
     pub vlines: Vec<(String, f64)>,
     pub legend: Legend,
+    /// On a log y axis, the top is the highest point times this: room for
+    /// a legend above the curves.
+    pub headroom: f64,
 }
 
 /// Where the legend goes: the corner the curves leave free.
@@ -139,7 +142,7 @@ impl Chart {
                 .map(|p| p.y)
                 .fold(f64::MAX, f64::min)
                 .max(1.0);
-            (lo.min(y0.max(1.0)) / 1.5, y1 * 1.5)
+            (lo.min(y0.max(1.0)) / 1.5, y1 * self.headroom)
         } else {
             let pad = ((y1 - y0) * 0.05).max(1.0);
             ((y0 - pad).max(0.0), y1 + pad)

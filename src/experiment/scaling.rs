@@ -259,6 +259,8 @@ impl Scaling {
                 PAPER_MAX_K as f64,
             )],
             legend: Legend::UpperRight,
+            // Above fixed-epsilon's last point, clear of the holed curves.
+            headroom: 4.0,
         }
     }
 
@@ -298,6 +300,7 @@ impl Scaling {
             hlines: vec![("equal cost".into(), 1.0)],
             vlines: vec![(format!("k = {PAPER_MAX_K}"), PAPER_MAX_K as f64)],
             legend: Legend::UpperLeft,
+            headroom: 1.5,
         }
     }
 

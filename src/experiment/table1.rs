@@ -193,6 +193,7 @@ impl Table1 {
             hlines: Vec::new(),
             vlines: Vec::new(),
             legend: Legend::UpperLeft,
+            headroom: 1.5,
         }
     }
 
