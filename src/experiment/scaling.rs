@@ -14,6 +14,7 @@ use super::plot::{Chart, Legend, Point, Series};
 use super::record::{Row, write_csv};
 use super::stats::loglog_slope;
 use super::{Config, Error, OnProgress, Output, Progress, Report, Which};
+use std::collections::BTreeMap;
 
 /// One series: its algorithm, the exponent its bound predicts on lattices
 /// (m ≈ 2n), and whether it is an O(m²n) walk that stops at
@@ -179,22 +180,25 @@ impl Scaling {
     /// `a` over `b` per size: the ratio of their mean costs, and on how
     /// many of the worlds both finished `a` was the cheaper.
     pub fn ratios(&self, a: &str, b: &str, holed: bool) -> Vec<(usize, f64, usize, usize)> {
-        let la = self.levels(a, holed);
         let lb = self.levels(b, holed);
-        la.iter()
+        // b's cost per world, so that pairing a run with its twin is a lookup.
+        let of_b: BTreeMap<(usize, u64), u64> = self
+            .runs(b, holed)
+            .map(|r| ((r.rows, r.seed), r.total()))
+            .collect();
+        let mut pairs: BTreeMap<usize, (usize, usize)> = BTreeMap::new();
+        for ra in self.runs(a, holed) {
+            if let Some(&tb) = of_b.get(&(ra.rows, ra.seed)) {
+                let (cheaper, both) = pairs.entry(ra.rows).or_default();
+                *both += 1;
+                *cheaper += usize::from(ra.total() < tb);
+            }
+        }
+        self.levels(a, holed)
+            .iter()
             .filter_map(|x| {
                 let y = lb.iter().find(|y| y.k == x.k)?;
-                let mut cheaper = 0;
-                let mut both = 0;
-                for ra in self.runs(a, holed).filter(|r| r.rows == x.k) {
-                    if let Some(rb) = self
-                        .runs(b, holed)
-                        .find(|rb| rb.rows == x.k && rb.seed == ra.seed)
-                    {
-                        both += 1;
-                        cheaper += usize::from(ra.total() < rb.total());
-                    }
-                }
+                let (cheaper, both) = pairs.get(&x.k).copied().unwrap_or_default();
                 Some((x.k, x.mean / y.mean, cheaper, both))
             })
             .collect()
