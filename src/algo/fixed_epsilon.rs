@@ -86,12 +86,7 @@ pub(super) fn test_all(
     let mut turn = turn;
     for (k, h) in hypotheses.iter().enumerate() {
         let path = test_path(map, search, *h);
-        robot.note(Event::Test {
-            k: k as u32 + 1,
-            of,
-            h: *h,
-            path: path.clone(),
-        })?;
+        robot.test(k as u32 + 1, of, *h, || path.clone())?;
         let degrees = prune.then(|| path_degrees(map, search, h.v as usize));
         let walk = walk(robot, &path, turn, degrees.as_deref())?;
         match walk.verdict {

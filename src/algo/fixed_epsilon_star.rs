@@ -83,12 +83,7 @@ fn validate(robot: &mut Robot, map: &mut Map, search: &mut Search, e: Half) -> R
     while let Some(&h) = open.first() {
         k += 1;
         let path = test_path(map, search, h);
-        robot.note(Event::Test {
-            k,
-            of: k + open.len() as u32 - 1,
-            h,
-            path: path.clone(),
-        })?;
+        robot.test(k, k + open.len() as u32 - 1, h, || path.clone())?;
         if walk_home(robot, map, &mut open, &path, turn)? {
             robot.note(Event::Confirm)?;
             robot.note(Event::Loop { e, other: h })?;

@@ -100,12 +100,7 @@ fn validate(
     let mut turn = 0;
     for (k, &h) in hypotheses.iter().enumerate() {
         let path = test_path(map, search, h);
-        robot.note(Event::Test {
-            k: k as u32 + 1,
-            of,
-            h,
-            path: path.clone(),
-        })?;
+        robot.test(k as u32 + 1, of, h, || path.clone())?;
         let (doors, arrival) = path.split_at(path.len() - 1);
         let mut taken = Vec::with_capacity(doors.len());
         let mut verdict = None;

@@ -3,6 +3,14 @@
 //! of MODEL.md §5) are [`super::search::Search`].
 
 use crate::event::Half;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// Editions of S, unique across every map of the process.
+static EDITIONS: AtomicU64 = AtomicU64::new(1);
+
+fn next_edition() -> u64 {
+    EDITIONS.fetch_add(1, Ordering::Relaxed)
+}
 
 /// The state of one door of a map vertex.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -36,6 +44,9 @@ pub struct Map {
     slot: Vec<u32>,
     open: usize,
     edges: usize,
+    /// Changes whenever an edge joins S, and only then: a search of S
+    /// stays valid while its edition is the map's (`Search::path`).
+    edition: u64,
 }
 
 /// Two maps are equal when they hold the same doors: the order of the
@@ -59,7 +70,13 @@ impl Map {
             slot: vec![if degree > 0 { 0 } else { u32::MAX }],
             open: degree,
             edges: 0,
+            edition: next_edition(),
         }
+    }
+
+    /// Which S this is: two maps of one edition hold the same edges.
+    pub fn edition(&self) -> u64 {
+        self.edition
     }
 
     /// |S| vertices.
@@ -185,6 +202,7 @@ impl Map {
             Door::To(_) => panic!("{h} is already explored"),
         };
         *door = Door::To(to);
+        self.edition = next_edition();
         if was_open {
             self.open -= 1;
             self.closed(h.v as usize, h.door as usize);
@@ -230,6 +248,7 @@ impl Map {
             slot: Vec::new(),
             open: 0,
             edges: 0,
+            edition: next_edition(),
         };
         for (v, vertex) in doors.iter().enumerate() {
             let mut first_open = vertex.len();

@@ -120,12 +120,8 @@ pub(super) fn tour(
             .expect("a candidate is left");
         left[y] = false;
         let path = search.path(map, pose.at, y);
-        robot.note(Event::Test {
-            k,
-            of,
-            h: Half::new(y, 0),
-            path: relative_doors(map, *pose, path),
-        })?;
+        let at = *pose;
+        robot.test(k, of, Half::new(y, 0), || relative_doors(map, at, path))?;
         robot.note(Event::Visit { v: y as u32 })?;
         pose.walk(robot, map, path, Intent::Validate)?;
         if found(robot) {

@@ -24,6 +24,8 @@ pub struct Search {
     queue: Vec<u32>,
     path: Vec<Half>,
     root: usize,
+    /// The edition of S the last search read (`Map::edition`).
+    edition: u64,
 }
 
 impl Search {
@@ -43,6 +45,7 @@ impl Search {
         }
         self.fresh_stamp();
         self.root = root;
+        self.edition = map.edition();
         self.queue.clear();
         self.queue.push(root as u32);
         self.mark[root] = self.stamp;
@@ -152,42 +155,67 @@ impl Search {
     }
 
     /// The shortest S-path from `from` to `to`: parents in the search tree
-    /// rooted at `to`. The search stops once `from` is discovered, which fixes
-    /// every parent on its way up.
+    /// rooted at `to` (MODEL.md §5), read without growing that tree.
+    ///
+    /// Breadth-first order makes a vertex's tree path the least door sequence,
+    /// read from the root, among its shortest paths: the parents process in
+    /// that order, each door by door. So from `to`, the path takes at each
+    /// vertex its lowest door one step nearer `from`, which needs only the
+    /// distances from `from`. Those are the last search's when it was rooted
+    /// at `from` in this edition of S and reached `to` (a candidate tour and
+    /// GREEDY look for the nearest vertex, then go there); otherwise a search
+    /// from `from` stops once it reaches `to`, all nearer vertices known.
     pub fn path(&mut self, map: &Map, from: usize, to: usize) -> &[Half] {
         self.path.clear();
         if from == to {
             return &self.path;
         }
-        // A neighbour of a hub: the search from `to` would find `from`
-        // through the lowest door of `to` that leads to it, scanning up to
-        // deg(to) doors first. The same door is found from `from`'s side in
-        // deg(from), so a step costs the smaller degree, not the hub's.
-        if map.degree(from) < map.degree(to)
-            && let Some(door) = Self::adjacent(map, from, to)
-        {
-            // No vertex counts as discovered by this search.
-            self.fresh_stamp();
-            self.root = to;
-            self.path.push(Half::new(from, door));
-            return &self.path;
+        let reached = self.edition == map.edition() && self.root == from;
+        if !reached || self.depth(to).is_none() {
+            self.grow(map, from, |w, _| w == to);
         }
-        self.grow(map, to, |w, _| w == from);
-        self.path_up(map, from)
+        let Some(mut left) = self.depth(to) else {
+            panic!("path: S does not join v{from} to v{to}");
+        };
+        let mut v = to;
+        while left > 1 {
+            let t = map
+                .doors_of(v)
+                .iter()
+                .find_map(|d| match *d {
+                    Door::To(t) if self.depth(t.v as usize) == Some(left - 1) => Some(t),
+                    _ => None,
+                })
+                .expect("a vertex of the search has a parent");
+            self.path.push(t);
+            v = t.v as usize;
+            left -= 1;
+        }
+        self.path
+            .push(Half::new(from, Self::adjacent(map, from, v)));
+        self.path.reverse();
+        &self.path
     }
 
-    /// The door of `from` on which the search from its neighbour `to` would
-    /// discover it: the one whose far end is the lowest door of `to`.
-    fn adjacent(map: &Map, from: usize, to: usize) -> Option<usize> {
-        map.doors_of(from)
-            .iter()
-            .enumerate()
-            .filter_map(|(i, d)| match *d {
-                Door::To(t) if t.v as usize == to => Some((t.door, i)),
-                _ => None,
-            })
-            .min()
-            .map(|(_, i)| i)
+    /// The door of `from` on which the lowest door of its neighbour `to`
+    /// towards it arrives, read from the side of smaller degree: a step next
+    /// to a hub costs the other end's degree, not the hub's.
+    fn adjacent(map: &Map, from: usize, to: usize) -> usize {
+        let ends = |v: usize, w: usize| {
+            map.doors_of(v)
+                .iter()
+                .enumerate()
+                .filter_map(move |(i, d)| match *d {
+                    Door::To(t) if t.v as usize == w => Some((i, t.door as usize)),
+                    _ => None,
+                })
+        };
+        if map.degree(from) < map.degree(to) {
+            ends(from, to).min_by_key(|&(_, far)| far).map(|(i, _)| i)
+        } else {
+            ends(to, from).next().map(|(_, far)| far)
+        }
+        .expect("neighbours in S")
     }
 
     /// Moves the robot to map vertex `to` along the shortest S-path.
@@ -292,6 +320,11 @@ mod tests {
                     prop_assert_eq!(search.depth(v), t.map(|t| t.0));
                 }
                 for to in 0..map.n() {
+                    prop_assert_eq!(search.path(&map, from, to).to_vec(), full_path(&map, from, to));
+                }
+                // Paths from a root the last search did not have.
+                for to in 0..map.n() {
+                    prop_assert_eq!(search.path(&map, to, from).to_vec(), full_path(&map, to, from));
                     prop_assert_eq!(search.path(&map, from, to).to_vec(), full_path(&map, from, to));
                 }
             }

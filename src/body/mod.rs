@@ -8,7 +8,7 @@
 mod robot;
 mod string;
 
-pub use robot::{Halt, NullSink, Robot, Sink};
+pub use robot::{Halt, Listens, NullSink, Robot, Sink};
 pub use string::{Knot, Segment, StringLength, StringState};
 
 use crate::event::{Costs, Event, Intent};

@@ -1,7 +1,7 @@
 //! The perception boundary: the only handle an algorithm gets.
 
 use super::{Body, Misuse, Step};
-use crate::event::{Costs, Event, Intent};
+use crate::event::{Costs, Event, Half, Intent};
 
 /// Why a run stopped before the map was complete.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -32,6 +32,21 @@ impl From<Misuse> for Halt {
 /// Where events go: a recorder, a live viewer, or nowhere.
 pub trait Sink {
     fn event(&mut self, event: &Event) -> Result<(), Halt>;
+
+    /// Which events this sink reads. The robot builds no event a sink
+    /// would drop: a hypothesis's path, in particular, is a fresh list.
+    fn listens(&self) -> Listens {
+        Listens::Everything
+    }
+}
+
+/// The events a [`Sink`] wants.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Listens {
+    Everything,
+    /// Physical events only: no narration.
+    Actions,
+    Nothing,
 }
 
 /// Keeps nothing, so an unrecorded run uses memory independent of its length.
@@ -40,6 +55,10 @@ pub struct NullSink;
 impl Sink for NullSink {
     fn event(&mut self, _: &Event) -> Result<(), Halt> {
         Ok(())
+    }
+
+    fn listens(&self) -> Listens {
+        Listens::Nothing
     }
 }
 
@@ -55,23 +74,32 @@ impl Sink for Vec<Event> {
 pub struct Robot<'s> {
     body: Body,
     sink: &'s mut dyn Sink,
+    listens: Listens,
     max_crossings: Option<u64>,
+    /// Test events narrated, heard or not.
+    hypotheses: u64,
 }
 
 impl<'s> Robot<'s> {
     pub(crate) fn new(body: Body, sink: &'s mut dyn Sink, max_crossings: Option<u64>) -> Self {
         Robot {
             body,
+            listens: sink.listens(),
             sink,
             max_crossings,
+            hypotheses: 0,
         }
     }
 
-    pub(crate) fn into_body(self) -> Body {
-        self.body
+    /// The body, and the hypotheses the algorithm tested.
+    pub(crate) fn finish(self) -> (Body, u64) {
+        (self.body, self.hypotheses)
     }
 
     fn emit(&mut self, event: Event) -> Result<(), Halt> {
+        if self.listens == Listens::Nothing {
+            return Ok(());
+        }
         self.sink.event(&event)
     }
 
@@ -164,7 +192,35 @@ impl<'s> Robot<'s> {
                 "{event:?} is an action, not a narration"
             )));
         }
-        self.emit(event)
+        if matches!(event, Event::Test { .. }) {
+            self.hypotheses += 1;
+        }
+        if self.listens != Listens::Everything {
+            return Ok(());
+        }
+        self.sink.event(&event)
+    }
+
+    /// Narrate the test of hypothesis `k` of `of`, `h`, walked by the
+    /// relative doors `path`: a `Test` event, its path listed only for a
+    /// sink that reads narration.
+    pub fn test(
+        &mut self,
+        k: u32,
+        of: u32,
+        h: Half,
+        path: impl FnOnce() -> Vec<u32>,
+    ) -> Result<(), Halt> {
+        self.hypotheses += 1;
+        if self.listens != Listens::Everything {
+            return Ok(());
+        }
+        self.sink.event(&Event::Test {
+            k,
+            of,
+            h,
+            path: path(),
+        })
     }
 
     // Senses, all relative to the door the robot entered by.

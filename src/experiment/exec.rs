@@ -4,7 +4,7 @@ use super::record::{Row, lattice_name, lattice_spec};
 use super::shard::{Rows, key};
 use super::{Config, Error, OnProgress, Progress};
 use crate::algo::Choice;
-use crate::body::{Halt, Sink, StringLength};
+use crate::body::{Halt, Listens, Sink, StringLength};
 use crate::event::Event;
 use crate::world::World;
 use rayon::prelude::*;
@@ -95,6 +95,10 @@ impl Sink for Laid {
             _ => {}
         }
         Ok(())
+    }
+
+    fn listens(&self) -> Listens {
+        Listens::Actions
     }
 }
 

@@ -6,7 +6,7 @@ pub use live::{Live, spawn};
 
 use crate::algo::{Choice, Map};
 use crate::body::{Body, Halt, Robot, Sink};
-use crate::event::{Costs, Event};
+use crate::event::Costs;
 use crate::iso::{Mismatch, isomorphic};
 use crate::world::World;
 use std::sync::Arc;
@@ -35,21 +35,6 @@ impl Outcome {
     }
 }
 
-/// Counts hypotheses on the way to the real sink.
-struct Counting<'a> {
-    inner: &'a mut dyn Sink,
-    hypotheses: u64,
-}
-
-impl Sink for Counting<'_> {
-    fn event(&mut self, event: &Event) -> Result<(), Halt> {
-        if matches!(event, Event::Test { .. }) {
-            self.hypotheses += 1;
-        }
-        self.inner.event(event)
-    }
-}
-
 /// Runs `choice` on `world`, sending every event to `sink`, and checks the map.
 pub fn run(
     world: &Arc<World>,
@@ -58,12 +43,8 @@ pub fn run(
     sink: &mut dyn Sink,
 ) -> Outcome {
     let started = Instant::now();
-    let mut counting = Counting {
-        inner: sink,
-        hypotheses: 0,
-    };
     let body = Body::new(Arc::clone(world), choice.string());
-    let mut robot = Robot::new(body, &mut counting, max_crossings);
+    let mut robot = Robot::new(body, sink, max_crossings);
     let result = match choice.program.map(|p| &p.runner) {
         None => (choice.algorithm.run)(&mut robot, choice.params),
         Some(Some(runner)) => runner.run(&mut robot, choice.params),
@@ -71,7 +52,8 @@ pub fn run(
             "a recorded robot run has no program to run: give --robot CMD".into(),
         )),
     };
-    let costs = robot.into_body().costs();
+    let (body, hypotheses) = robot.finish();
+    let costs = body.costs();
     let wall = started.elapsed();
     let (map, halt) = match result {
         Ok(map) => (Some(map), None),
@@ -83,7 +65,7 @@ pub fn run(
     };
     Outcome {
         costs,
-        hypotheses: counting.hypotheses,
+        hypotheses,
         map,
         halt,
         check,
