@@ -5,11 +5,22 @@
 use crate::event::Half;
 use std::sync::atomic::{AtomicU64, Ordering};
 
-/// Editions of S, unique across every map of the process.
-static EDITIONS: AtomicU64 = AtomicU64::new(1);
+/// Which map of the process this is. A clone is another map, so it gets
+/// another identity: the two may then grow apart with the same edit count.
+#[derive(Debug)]
+struct Identity(u64);
 
-fn next_edition() -> u64 {
-    EDITIONS.fetch_add(1, Ordering::Relaxed)
+impl Identity {
+    fn fresh() -> Identity {
+        static NEXT: AtomicU64 = AtomicU64::new(1);
+        Identity(NEXT.fetch_add(1, Ordering::Relaxed))
+    }
+}
+
+impl Clone for Identity {
+    fn clone(&self) -> Identity {
+        Identity::fresh()
+    }
 }
 
 /// The state of one door of a map vertex.
@@ -44,9 +55,11 @@ pub struct Map {
     slot: Vec<u32>,
     open: usize,
     edges: usize,
-    /// Changes whenever an edge joins S, and only then: a search of S
-    /// stays valid while its edition is the map's (`Search::path`).
-    edition: u64,
+    /// With `edits`, the edition of S: it changes whenever an edge joins S,
+    /// and only then, so a search of S stays valid while its edition is the
+    /// map's (`Search::path`).
+    identity: Identity,
+    edits: u64,
 }
 
 /// Two maps are equal when they hold the same doors: the order of the
@@ -70,13 +83,14 @@ impl Map {
             slot: vec![if degree > 0 { 0 } else { u32::MAX }],
             open: degree,
             edges: 0,
-            edition: next_edition(),
+            identity: Identity::fresh(),
+            edits: 0,
         }
     }
 
     /// Which S this is: two maps of one edition hold the same edges.
-    pub fn edition(&self) -> u64 {
-        self.edition
+    pub fn edition(&self) -> (u64, u64) {
+        (self.identity.0, self.edits)
     }
 
     /// |S| vertices.
@@ -202,7 +216,7 @@ impl Map {
             Door::To(_) => panic!("{h} is already explored"),
         };
         *door = Door::To(to);
-        self.edition = next_edition();
+        self.edits += 1;
         if was_open {
             self.open -= 1;
             self.closed(h.v as usize, h.door as usize);
@@ -248,7 +262,8 @@ impl Map {
             slot: Vec::new(),
             open: 0,
             edges: 0,
-            edition: next_edition(),
+            identity: Identity::fresh(),
+            edits: 0,
         };
         for (v, vertex) in doors.iter().enumerate() {
             let mut first_open = vertex.len();

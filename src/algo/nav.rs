@@ -6,6 +6,18 @@ use super::search::Search;
 use crate::body::{Halt, Robot};
 use crate::event::{Event, Half, Intent};
 
+/// `x mod d`, without a division for the usual x < 2d: every crossing turns
+/// a map door into a relative one.
+fn wrap(x: usize, d: usize) -> usize {
+    if x < d {
+        x
+    } else if x - d < d {
+        x - d
+    } else {
+        x % d
+    }
+}
+
 /// Where the robot is in its own map: at map vertex `at`, whose map door
 /// `ref_door` is the robot's relative door 0.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -23,12 +35,12 @@ impl Pose {
     /// The relative door of map door `door` here.
     pub fn relative(&self, map: &Map, door: usize) -> usize {
         let d = map.degree(self.at);
-        (door + d - self.ref_door) % d
+        wrap(door + d - self.ref_door, d)
     }
 
     /// The map door of relative door `door` here.
     pub fn absolute(&self, map: &Map, door: usize) -> usize {
-        (door + self.ref_door) % map.degree(self.at)
+        wrap(door + self.ref_door, map.degree(self.at))
     }
 
     /// Cross map door `door`, which must be explored.

@@ -25,7 +25,7 @@ pub struct Search {
     path: Vec<Half>,
     root: usize,
     /// The edition of S the last search read (`Map::edition`).
-    edition: u64,
+    edition: (u64, u64),
 }
 
 impl Search {
