@@ -1,7 +1,8 @@
 //! Crossings simulated per second, per registered algorithm, on a 20 × 20
 //! lattice, run unrecorded (NullSink), next to a raw-walk baseline measured in
 //! the same run: as many crossings of a random walk straight through
-//! `Body::go`, the speed limit for one crossing.
+//! `Body::go`, the speed limit for one crossing. Both times include building
+//! the robot's body.
 //!
 //! `cargo bench --bench algorithms` (CLEW_BENCH_REPS=N to change the 7
 //! repetitions, CLEW_BENCH_ONLY=NAME for one algorithm). Each repetition times the algorithm and then its baseline,
@@ -106,9 +107,12 @@ fn choices() -> Vec<Choice> {
 }
 
 /// Times `crossings` crossings of a random walk through the body alone.
+/// The body is built inside the timer, as `clew::run::run` builds the
+/// algorithm's: a knotted run of a thousand crossings lasts about 0.1 ms,
+/// where a body's setup is not negligible.
 fn raw_walk(world: &Arc<World>, crossings: u64, doors: &[u32]) -> Duration {
-    let mut body = Body::new(Arc::clone(world), StringLength::Epsilon);
     let started = Instant::now();
+    let mut body = Body::new(Arc::clone(world), StringLength::Epsilon);
     for i in 0..crossings as usize {
         let door = doors[i % doors.len()] as usize % body.degree();
         body.go(door, Intent::Travel)
