@@ -140,9 +140,9 @@ impl Body {
         let Some(last) = self.string.last_segment_into(self.at) else {
             return misuse("rewind needs the free end in hand and a last segment ending here");
         };
-        let door = self.door_of(last.to.1);
+        let door = self.door_of(last.to().1);
         self.string.unlay(&self.world);
-        self.cross(last.from.0, last.from.1, Intent::Rewind);
+        self.cross(last.from().0, last.from().1, Intent::Rewind);
         Ok(door)
     }
 

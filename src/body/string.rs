@@ -19,10 +19,32 @@ pub enum StringLength {
 }
 
 /// One laid segment, from the vertex and port it left to those it reached.
+/// Held as 32-bit numbers (a world has at most `MAX_VERTICES` vertices and
+/// as many ports per vertex as it has edges): a knotted run lays one per
+/// crossing, and half the bytes is half the memory of a long string.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Segment {
-    pub from: (usize, usize),
-    pub to: (usize, usize),
+    from: (u32, u32),
+    to: (u32, u32),
+}
+
+impl Segment {
+    fn new(from: (usize, usize), to: (usize, usize)) -> Segment {
+        Segment {
+            from: (from.0 as u32, from.1 as u32),
+            to: (to.0 as u32, to.1 as u32),
+        }
+    }
+
+    /// The vertex and port it left.
+    pub fn from(&self) -> (usize, usize) {
+        (self.from.0 as usize, self.from.1 as usize)
+    }
+
+    /// The vertex and port it reached.
+    pub fn to(&self) -> (usize, usize) {
+        (self.to.0 as usize, self.to.1 as usize)
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -104,7 +126,7 @@ impl StringState {
         }
         let (tie, _) = self.tie?;
         Some(match self.laid.last() {
-            Some(s) => (s.to.0, Some(s.to.1)),
+            Some(s) => (s.to().0, Some(s.to().1)),
             None => (tie, None),
         })
     }
@@ -124,19 +146,20 @@ impl StringState {
     pub(super) fn lay(&mut self, world: &World, from: (usize, usize), to: (usize, usize)) {
         self.per_port[world.port_index(from.0, from.1)] += 1;
         self.per_port[world.port_index(to.0, to.1)] += 1;
-        self.laid.push(Segment { from, to });
+        self.laid.push(Segment::new(from, to));
     }
 
     /// The last segment, if the robot holds the free end at `at`.
     pub(super) fn last_segment_into(&self, at: usize) -> Option<Segment> {
         let last = *self.laid.last()?;
-        (self.held && last.to.0 == at).then_some(last)
+        (self.held && last.to().0 == at).then_some(last)
     }
 
     pub(super) fn unlay(&mut self, world: &World) {
         if let Some(s) = self.laid.pop() {
-            self.per_port[world.port_index(s.from.0, s.from.1)] -= 1;
-            self.per_port[world.port_index(s.to.0, s.to.1)] -= 1;
+            let (from, to) = (s.from(), s.to());
+            self.per_port[world.port_index(from.0, from.1)] -= 1;
+            self.per_port[world.port_index(to.0, to.1)] -= 1;
         }
     }
 

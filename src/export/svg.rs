@@ -180,7 +180,7 @@ pub fn frame(f: &Frame) -> String {
     // The string under everything the robot does now.
     let string = body.string();
     for s in string.laid() {
-        pen.edge("string", s.from.0, s.to.0, STRING, 7.0, false);
+        pen.edge("string", s.from().0, s.to().0, STRING, 7.0, false);
     }
     if let Some((v, Some(port))) = string.tied() {
         let end = world.end(v, port);

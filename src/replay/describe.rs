@@ -58,8 +58,8 @@ pub fn describe(obs: &Observer, algorithm: &str) -> String {
                 count(laid.len() as u64, "segment", "segments")
             );
             if !laid.is_empty() {
-                let path: Vec<String> = std::iter::once(laid[0].from.0)
-                    .chain(laid.iter().map(|g| g.to.0))
+                let path: Vec<String> = std::iter::once(laid[0].from().0)
+                    .chain(laid.iter().map(|g| g.to().0))
                     .take(LIST + 1)
                     .map(|v| v.to_string())
                     .collect();

@@ -401,7 +401,7 @@ fn other_string_here(obs: &Observer) -> bool {
     let before = laid.len().saturating_sub(1);
     laid[..before]
         .iter()
-        .any(|s| s.from.0 == here || s.to.0 == here)
+        .any(|s| s.from().0 == here || s.to().0 == here)
 }
 
 /// The lines of `algorithm`'s listing that the last of `events` executes,

@@ -216,7 +216,7 @@ pub fn truth(app: &App) -> Scene {
     }
     let string = body.string();
     for s in string.laid() {
-        edges[edge_of[world.port_index(s.from.0, s.from.1)]].string = Some(Part::Whole);
+        edges[edge_of[world.port_index(s.from().0, s.from().1)]].string = Some(Part::Whole);
     }
     if let Some((v, Some(port))) = string.tied() {
         let e = &mut edges[edge_of[world.port_index(v, port)]];
