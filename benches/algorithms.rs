@@ -5,7 +5,9 @@
 //! the robot's body.
 //!
 //! `cargo bench --bench algorithms` (CLEW_BENCH_REPS=N to change the 7
-//! repetitions, CLEW_BENCH_ONLY=NAME for one algorithm). Each repetition times the algorithm and then its baseline,
+//! repetitions, CLEW_BENCH_ONLY=NAME for one algorithm). Each repetition
+//! times the algorithm (a batch of runs lasting at least 5 ms, for the short
+//! ones) and then its baseline as many times,
 //! so both see the same machine load; the table shows medians, and "ratio" is
 //! the median over repetitions of (algorithm rate / raw-walk rate). "planning"
 //! is 1 - ratio: the share of the algorithm's time not explained by its
@@ -23,6 +25,8 @@ use std::time::{Duration, Instant};
 /// String lengths benchmarked for the algorithms that take one.
 const LENGTHS: [u32; 2] = [8, 64];
 const SEED: u64 = 20;
+/// The least time a repetition runs an algorithm for.
+const BATCH: Duration = Duration::from_millis(5);
 
 fn main() {
     let reps: usize = std::env::var("CLEW_BENCH_REPS")
@@ -49,21 +53,34 @@ fn main() {
         if only.as_deref().is_some_and(|o| o != choice.name()) {
             continue;
         }
+        let first = clew::run::run(&world, &choice, None, &mut NullSink);
+        assert!(
+            first.correct(),
+            "{}: {:?} {:?}",
+            choice.label(),
+            first.halt,
+            first.check
+        );
+        let crossings = first.costs.total();
+        // A knotted run lasts about 0.1 ms, too short to time alone on a
+        // shared machine: each repetition runs a batch of at least BATCH,
+        // the raw walk as many times, and reports the time per run.
+        let batch = (BATCH.as_secs_f64() / first.wall.as_secs_f64().max(1e-9)).ceil() as u32;
+        let batch = batch.max(1);
         let mut times = Vec::with_capacity(reps);
         let mut raw = Vec::with_capacity(reps);
-        let mut crossings = 0;
         for _ in 0..reps {
-            let out = clew::run::run(&world, &choice, None, &mut NullSink);
-            assert!(
-                out.correct(),
-                "{}: {:?} {:?}",
-                choice.label(),
-                out.halt,
-                out.check
-            );
-            crossings = out.costs.total();
-            times.push(out.wall);
-            raw.push(raw_walk(&world, crossings, &doors));
+            let mut took = Duration::ZERO;
+            for _ in 0..batch {
+                let out = clew::run::run(&world, &choice, None, &mut NullSink);
+                assert_eq!(out.costs.total(), crossings, "{}", choice.label());
+                took += out.wall;
+            }
+            times.push(took / batch);
+            let took: Duration = (0..batch)
+                .map(|_| raw_walk(&world, crossings, &doors))
+                .sum();
+            raw.push(took / batch);
         }
         // Each repetition's ratio compares two runs made back to back.
         let mut ratios: Vec<f64> = raw
