@@ -158,10 +158,10 @@ impl Search {
     /// rooted at `to` (MODEL.md §5), read without growing that tree.
     ///
     /// Breadth-first order makes a vertex's tree path the least door sequence,
-    /// read from the root, among its shortest paths: the parents process in
-    /// that order, each door by door. So from `to`, the path takes at each
-    /// vertex its lowest door one step nearer `from`, which needs only the
-    /// distances from `from`. Those are the last search's when it was rooted
+    /// read from the root, among its shortest paths: the parents are
+    /// processed in that order, each door by door. So from `to`, the path
+    /// takes at each vertex its lowest door one step nearer `from`, which
+    /// needs only the distances from `from`. Those are the last search's when it was rooted
     /// at `from` in this edition of S and reached `to` (a candidate tour and
     /// GREEDY look for the nearest vertex, then go there); otherwise a search
     /// from `from` stops once it reaches `to`, all nearer vertices known.
