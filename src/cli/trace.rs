@@ -4,7 +4,8 @@
 
 use super::{CliResult, Failure};
 use clap::Subcommand;
-use clew::replay::{Observer, Steps, count, narrate_for};
+use clew::event::Event;
+use clew::replay::{Observer, count, narrate_for};
 use clew::trace::{self, Info};
 use std::path::{Path, PathBuf};
 
@@ -30,8 +31,7 @@ pub enum TraceCmd {
 pub fn run(cmd: TraceCmd) -> CliResult {
     match cmd {
         TraceCmd::Info { file } => {
-            let f = trace::read(&file).map_err(Failure::input)?;
-            let info = Info::of(&f).map_err(Failure::input)?;
+            let info = Info::read(&file).map_err(Failure::input)?;
             println!(
                 "{}\n  {}",
                 file.display(),
@@ -43,68 +43,105 @@ pub fn run(cmd: TraceCmd) -> CliResult {
     }
 }
 
+/// Where `trace at` looks: after `applied` events, with the step's
+/// narration from event `from` (its crossing, or the start for step 0).
+#[derive(Clone, Copy)]
+struct Spot {
+    applied: u64,
+    from: u64,
+    /// The step: crossings within `applied`.
+    k: u64,
+}
+
+/// Reads the trace twice, holding one state: first through, checking every
+/// event as the stepper would load it and finding the step; then up to the
+/// step, narrating it. A file that cannot be read twice (a pipe) is kept in
+/// memory after the first pass.
 fn at(file: &Path, step: usize, event: bool) -> CliResult {
-    let f = trace::read(file).map_err(Failure::input)?;
-    // The whole trace is checked as the stepper would load it, but on one
-    // running state: no timeline, whose checkpoints a single look at one
-    // step does not need.
-    f.trace
-        .check_events()
-        .map_err(|e| Failure::input(f.locate(e)))?;
-    let events = &f.trace.events;
-    let steps = Steps::of(events);
-    let (len, total) = (events.len(), steps.crossing_count());
-    let algorithm = f.trace.algorithm.as_str();
-    let applied = if event {
-        if step > len {
-            return Err(Failure::input(format!(
-                "{}: event {step} is past the end: the run has {}",
-                file.display(),
-                count(len as u64, "event", "events")
-            )));
-        }
-        step
-    } else if step > total {
+    let step = step as u64;
+    let mut stream = trace::Stream::open(file).map_err(Failure::input)?;
+    let head = stream.head.clone();
+    let locator = stream.locator();
+    let again = file.is_file();
+    let mut kept = Vec::new();
+    let (mut index, mut crossings, mut last_crossing) = (0u64, 0u64, 0u64);
+    let mut spot = None;
+    let len = head
+        .check_recorded(&mut stream, |e| {
+            let here = if event {
+                index == step
+            } else {
+                e.is_crossing() && crossings == step
+            };
+            if here && spot.is_none() {
+                spot = Some(Spot {
+                    applied: index,
+                    from: last_crossing,
+                    k: crossings,
+                });
+            }
+            if e.is_crossing() {
+                crossings += 1;
+                last_crossing = index;
+            }
+            if !again {
+                kept.push(e.clone());
+            }
+            index += 1;
+        })
+        .map_err(|e| Failure::input(locator.locate(e)))?;
+    if event && step > len {
+        return Err(Failure::input(format!(
+            "{}: event {step} is past the end: the run has {}",
+            file.display(),
+            count(len, "event", "events")
+        )));
+    }
+    if !event && step > crossings {
         return Err(Failure::input(format!(
             "{}: step {step} is past the end: the run has {} (--event counts events)",
             file.display(),
-            count(total as u64, "crossing", "crossings")
+            count(crossings, "crossing", "crossings")
         )));
-    } else {
-        steps.step_position(step)
-    };
-    let k = steps.crossings_within(applied);
+    }
+    let Spot { applied, from, k } = spot.unwrap_or(Spot {
+        applied: len,
+        from: last_crossing,
+        k: crossings,
+    });
     println!(
-        "{} at step {k} of {total} (after {applied} of {len} events)",
+        "{} at step {k} of {crossings} (after {applied} of {len} events)",
         file.display()
     );
-    // The step's events, as the stepper's log lists them: from crossing k on
-    // (from the start for step 0).
-    let from = if k == 0 {
-        0
-    } else {
-        steps.events_through_crossing(k) - 1
-    };
-    let choice = f.trace.choice().map_err(|e| Failure::input(f.locate(e)))?;
-    let world = f
-        .trace
+    let algorithm = head.algorithm.as_str();
+    let choice = head
+        .choice()
+        .map_err(|e| Failure::input(locator.locate(e)))?;
+    let world = head
         .scenario()
-        .map_err(|e| Failure::input(f.locate(e)))?
+        .map_err(|e| Failure::input(locator.locate(e)))?
         .world;
     let mut state = Observer::for_choice(world, &choice);
-    let apply = |state: &mut Observer, e: &clew::event::Event| {
-        state
-            .apply(e)
-            .map_err(|c| Failure::input(format!("{}: {c}", file.display())))
+    let mut events: Box<dyn Iterator<Item = Result<Event, trace::TraceError>>> = if again {
+        Box::new(trace::Stream::open(file).map_err(Failure::input)?)
+    } else {
+        Box::new(kept.into_iter().map(Ok))
     };
-    for e in &events[..from.min(applied)] {
-        apply(&mut state, e)?;
+    let mut lines = Vec::new();
+    for i in 0..applied {
+        let Some(e) = events.next() else { break };
+        let e = e.map_err(Failure::input)?;
+        if i >= from {
+            lines.push(narrate_for(&e, &state, algorithm));
+        }
+        state
+            .apply(&e)
+            .map_err(|c| Failure::input(format!("{}: {c}", file.display())))?;
     }
-    if from < applied {
+    if !lines.is_empty() {
         println!("  step {k}:");
-        for e in &events[from..applied] {
-            println!("    {}", narrate_for(e, &state, algorithm));
-            apply(&mut state, e)?;
+        for line in lines {
+            println!("    {line}");
         }
     }
     println!(
@@ -116,8 +153,12 @@ fn at(file: &Path, step: usize, event: bool) -> CliResult {
 
 /// Reruns a trace: exit 0 when identical, 1 when not, 2 for a bad file.
 pub fn verify(file: &Path, robot: Option<&str>, robot_timeout: Option<String>) -> CliResult {
-    let f = trace::read(file).map_err(Failure::input)?;
-    let mut choice = f.trace.choice().map_err(|e| Failure::input(f.locate(e)))?;
+    // The events are read as the rerun asks for them: nothing but the
+    // rerun and one replay state is held, whatever the trace's length.
+    let mut stream = trace::Stream::open(file).map_err(Failure::input)?;
+    let head = stream.head.clone();
+    let at = stream.locator();
+    let mut choice = head.choice().map_err(|e| Failure::input(at.locate(e)))?;
     if let Some(command) = robot {
         if !choice.is_robot() {
             return Err(Failure::input(format!(
@@ -135,7 +176,7 @@ pub fn verify(file: &Path, robot: Option<&str>, robot_timeout: Option<String>) -
         let (c, remote) = args
             .choice(choice.params.length, clew::remote::Stderr::Inherit, false)?
             .expect("--robot given");
-        if let Ok(s) = f.trace.scenario() {
+        if let Ok(s) = head.scenario() {
             remote.fit_to(s.world.n(), s.world.m());
         }
         choice = c;
@@ -143,42 +184,47 @@ pub fn verify(file: &Path, robot: Option<&str>, robot_timeout: Option<String>) -
     if choice.program.is_some_and(|p| p.runner.is_none()) {
         // A robot's trace without its program: every event checked against
         // the scenario, nothing rerun.
-        f.trace
-            .timeline()
-            .map_err(|e| Failure::failed(f.locate(e)))?;
+        let events = head.check_recorded(&mut stream, |_| {}).map_err(|e| {
+            match e.event.is_some() || e.field.is_some() {
+                // A recorded event or the summary contradicts the scenario.
+                true if e.at.is_none() => Failure::failed(at.locate(e)),
+                _ => Failure::input(at.locate(e)),
+            }
+        })?;
         println!(
             "{}: consistent with its scenario ({}, {}); a robot program's trace, not rerun: give --robot CMD to rerun it",
             file.display(),
-            count(f.trace.events.len() as u64, "event", "events"),
-            count(f.trace.summary.total, "crossing", "crossings")
+            count(events, "event", "events"),
+            count(head.summary.total, "crossing", "crossings")
         );
         return Ok(());
     }
-    let mut report = trace::check_as(&f.trace, &choice).map_err(|e| Failure::input(f.locate(e)))?;
-    report.contradiction = report.contradiction.map(|c| f.locate(c));
+    let mut report = trace::check_stream(&head, &mut stream, &choice)
+        .map_err(|e| Failure::input(at.locate(e)))?;
+    report.contradiction = report.contradiction.map(|c| at.locate(c));
     if report.identical() {
         println!(
             "{}: identical ({}, {})",
             file.display(),
-            count(f.trace.events.len() as u64, "event", "events"),
-            count(f.trace.summary.total, "crossing", "crossings")
+            count(report.events, "event", "events"),
+            count(head.summary.total, "crossing", "crossings")
         );
         return Ok(());
     }
-    let at = match &report.verdict {
-        trace::Verdict::Diverged { step, .. } => trace::locate_event(&f.text, *step),
-        trace::Verdict::SummaryDiffers { .. } => trace::locate_field(&f.text, "summary"),
+    let place = match &report.verdict {
+        trace::Verdict::Diverged { step, .. } => at.event(*step),
+        trace::Verdict::SummaryDiffers { .. } => at.field("summary"),
         trace::Verdict::Identical => None,
     };
-    let mut message = match at {
+    let mut message = match place {
         Some((l, c)) => format!("{}:{l}:{c}: {report}", file.display()),
         None => format!("{}: {report}", file.display()),
     };
     let mine = env!("CARGO_PKG_VERSION");
-    if f.trace.clew != mine {
+    if head.clew != mine {
         message += &format!(
             "\n(recorded by clew {}; this is clew {mine}: a difference may be a change of the code, not of the file)",
-            f.trace.clew
+            head.clew
         );
     }
     Err(Failure::failed(message))

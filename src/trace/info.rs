@@ -1,6 +1,6 @@
 //! `clew trace info`: what a trace file holds, without replaying it.
 
-use super::{File, TraceError};
+use super::{Stream, TraceError};
 use crate::event::Costs;
 
 /// A trace file, summarised.
@@ -27,10 +27,17 @@ pub struct Info {
 }
 
 impl Info {
-    pub fn of(file: &File) -> Result<Info, TraceError> {
-        let t = &file.trace;
-        let scenario = t.scenario().map_err(|e| file.locate(e))?;
-        let choice = t.choice().map_err(|e| file.locate(e))?;
+    /// Reads the trace at `path` through: every event parsed, none kept.
+    pub fn read(path: &std::path::Path) -> Result<Info, TraceError> {
+        let mut stream = Stream::open(path)?;
+        let t = stream.head.clone();
+        let at = stream.locator();
+        let locate = |e| at.locate(e);
+        let scenario = t.scenario().map_err(locate)?;
+        let choice = t.choice().map_err(locate)?;
+        for e in stream.by_ref() {
+            e?;
+        }
         Ok(Info {
             scenario: t.scenario.name.clone(),
             n: scenario.world.n(),
@@ -42,10 +49,10 @@ impl Info {
             hypotheses: t.summary.hypotheses,
             correct: t.summary.correct,
             halt: t.summary.halt.clone(),
-            events: t.events.len(),
-            bytes: file.bytes,
-            text_bytes: file.text.len() as u64,
-            gzipped: file.gzipped,
+            events: stream.given() as usize,
+            bytes: stream.disk_bytes(),
+            text_bytes: stream.text_bytes(),
+            gzipped: stream.gzipped(),
             format: t.format,
             clew: t.clew.clone(),
         })

@@ -10,10 +10,16 @@ use serde::{Deserialize, Serialize};
 use std::io::{Read, Write};
 use std::path::Path;
 
-/// The largest trace text read (after gunzip), so that a gzip bomb or a huge
-/// file is refused instead of filling memory. A run of 10^6 crossings is a
-/// few MiB.
-pub const MAX_TEXT: u64 = 256 << 20;
+/// The largest trace text (after gunzip) clew writes or reads: about 4·10^8
+/// crossings. Reading streams, so the limit bounds time, not memory; a run
+/// whose trace would pass it is stopped there, so clew reads back whatever it
+/// writes.
+pub const MAX_TEXT: u64 = 4 << 30;
+
+/// The largest head (all before the event lines) clew reads, and the largest
+/// trace it reads whole (one not laid out as clew writes it): a head is
+/// parsed in memory.
+pub const MAX_HEAD: u64 = 256 << 20;
 
 /// The file as written; field order is the file's order, summary before the
 /// (long) event stream so that the head of a file says what it is.
@@ -276,26 +282,56 @@ fn check_format(
 #[derive(Clone, Debug)]
 pub struct File {
     pub trace: Trace,
-    /// The RON text (after gunzip).
-    pub text: String,
     /// Size on disk.
     pub bytes: u64,
+    /// Size of the RON text (after gunzip).
+    pub text_bytes: u64,
     pub gzipped: bool,
     pub origin: String,
+    pub at: Locator,
 }
 
-impl File {
-    /// Adds the line and column of the event an error names.
+/// Finds the line and column of what an error is about, in a trace file.
+#[derive(Clone, Debug)]
+pub struct Locator {
+    pub(super) origin: String,
+    pub(super) path: std::path::PathBuf,
+    /// The text before the events (the whole text of a file not laid out
+    /// as clew writes it).
+    pub(super) head: String,
+}
+
+impl Locator {
+    /// Adds the file, and the line and column of the event or field the
+    /// error names.
     pub fn locate(&self, mut err: TraceError) -> TraceError {
         err.origin = self.origin.clone();
         if err.at.is_none() {
             err.at = match (err.event, err.field) {
-                (Some(i), _) => locate::locate_event(&self.text, i),
-                (None, Some(f)) => locate::field(&self.text, f),
+                (Some(i), _) => self.event(i),
+                (None, Some(f)) => self.field(f),
                 _ => None,
             };
         }
         err
+    }
+
+    /// Where the token of event `index` is written (the file is read again
+    /// to find it: only ever for a message).
+    pub fn event(&self, index: u64) -> Option<(usize, usize)> {
+        super::Stream::open(&self.path).ok()?.locate_event(index)
+    }
+
+    /// Where top-level field `name` is written.
+    pub fn field(&self, name: &str) -> Option<(usize, usize)> {
+        locate::field(&self.head, name)
+    }
+}
+
+impl File {
+    /// Adds the line and column of the event an error names.
+    pub fn locate(&self, err: TraceError) -> TraceError {
+        self.at.locate(err)
     }
 
     /// What a replay needs: the checked timeline, the scenario and the
@@ -322,17 +358,42 @@ impl File {
     }
 }
 
-/// Reads and parses a trace file (gzipped or not, whatever its name).
+/// Reads and parses a trace file (gzipped or not, whatever its name): the
+/// head, then the events as a stream into memory (the text is never held
+/// whole).
 pub fn read(path: &Path) -> Result<File, TraceError> {
+    let mut stream = super::Stream::open(path)?;
+    let mut events = Vec::new();
+    for e in stream.by_ref() {
+        events.push(e?);
+    }
+    events.shrink_to_fit();
+    let trace = Trace {
+        events,
+        ..stream.head.clone()
+    };
+    Ok(File {
+        trace,
+        bytes: stream.disk_bytes(),
+        text_bytes: stream.text_bytes(),
+        gzipped: stream.gzipped(),
+        origin: stream.origin().to_string(),
+        at: stream.locator(),
+    })
+}
+
+/// The whole text of a trace file, at most `limit` bytes of it (after
+/// gunzip): `(text, bytes on disk, gzipped)`.
+pub(super) fn read_whole(path: &Path, limit: u64) -> Result<(String, u64, bool), TraceError> {
     let origin = crate::text::path(path);
     let fail = |message: String| TraceError::new(&origin, None, message);
-    let bytes = crate::fsio::read_limited(path, MAX_TEXT).map_err(fail)?;
+    let bytes = crate::fsio::read_limited(path, limit).map_err(fail)?;
     let on_disk = bytes.len() as u64;
     let gzipped = bytes.starts_with(&[0x1f, 0x8b]);
     let raw = if gzipped {
         let mut out = Vec::new();
         MultiGzDecoder::new(bytes.as_slice())
-            .take(MAX_TEXT + 1)
+            .take(limit + 1)
             .read_to_end(&mut out)
             .map_err(|e| {
                 fail(format!(
@@ -343,10 +404,10 @@ pub fn read(path: &Path) -> Result<File, TraceError> {
     } else {
         bytes
     };
-    if raw.len() as u64 > MAX_TEXT {
+    if raw.len() as u64 > limit {
         return Err(fail(format!(
-            "the trace text is over {} MiB; clew reads traces up to that size",
-            MAX_TEXT >> 20
+            "the trace text is over {}; clew reads traces laid out otherwise than clew writes them up to that size",
+            crate::fsio::size(limit)
         )));
     }
     let what = if gzipped {
@@ -364,14 +425,7 @@ pub fn read(path: &Path) -> Result<File, TraceError> {
             ),
         )
     })?;
-    let trace = from_str(&text, &origin)?;
-    Ok(File {
-        trace,
-        text,
-        bytes: on_disk,
-        gzipped,
-        origin,
-    })
+    Ok((text, on_disk, gzipped))
 }
 
 /// Reads and parses a trace file.

@@ -11,13 +11,18 @@ mod info;
 mod io;
 mod locate;
 mod record;
+mod stream;
 mod verify;
 
 pub use info::Info;
-pub use io::{File, MAX_TEXT, from_str, load, read, save, save_checked, to_string, write_atomic};
+pub use io::{
+    File, Locator, MAX_HEAD, MAX_TEXT, from_str, load, read, save, save_checked, to_string,
+    write_atomic,
+};
 pub use locate::{field as locate_field, locate_event};
 pub use record::Recorder;
-pub use verify::{Report, Verdict, check, check_as, verify, verify_as};
+pub use stream::Stream;
+pub use verify::{Recorded, Report, Verdict, check, check_as, check_stream, verify, verify_as};
 
 use crate::algo::Choice;
 use crate::event::{Costs, Event};
@@ -268,13 +273,30 @@ impl Trace {
     /// the events and no checkpoints, so `verify` holds no more than the
     /// trace and one state.
     pub fn check_events(&self) -> Result<(), TraceError> {
+        self.check_recorded(&mut self.events.iter().cloned().map(Ok), |_| {})
+            .map(|_| ())
+    }
+
+    /// [`Trace::check_events`] of events read one at a time (this trace
+    /// giving the rest), each shown to `each` once checked; the number of
+    /// events.
+    pub fn check_recorded(
+        &self,
+        events: verify::Recorded<'_>,
+        mut each: impl FnMut(&Event),
+    ) -> Result<u64, TraceError> {
         let choice = self.choice()?;
         let scenario = self.scenario()?;
         let mut state = crate::replay::Observer::for_choice(scenario.world, &choice);
-        for e in &self.events {
-            state.apply(e).map_err(contradiction)?;
+        let mut count = 0;
+        for e in events {
+            let e = e?;
+            state.apply(&e).map_err(contradiction)?;
+            each(&e);
+            count += 1;
         }
-        self.check_summary(&state)
+        self.check_summary(&state)?;
+        Ok(count)
     }
 
     /// The summary against the state after every event.

@@ -22,30 +22,89 @@ pub enum Verdict {
     SummaryDiffers { recorded: Summary, fresh: Summary },
 }
 
+/// The recorded events as they are read: from memory or from a file.
+pub type Recorded<'a> = &'a mut dyn Iterator<Item = Result<Event, TraceError>>;
+
 /// Compares the rerun's events with the recorded ones as they come, and stops
 /// the rerun at the first difference: verifying an edited trace never waits for
-/// a whole run (which, on an edited scenario, could be very long).
+/// a whole run (which, on an edited scenario, could be very long). Each
+/// recorded event is also applied to a replay state as it is read, so one pass
+/// both reruns and checks the events against their scenario.
 struct Compare<'a> {
-    recorded: &'a [Event],
+    recorded: Recorded<'a>,
     /// The recorded run was stopped by its viewer: stop the rerun where it
     /// ended, so that a saved live run verifies.
     stop_at_end: bool,
-    next: usize,
-    /// The rerun's event where it first differs.
-    diverged: Option<Event>,
+    /// Recorded events that matched.
+    next: u64,
+    /// The rerun's event where it first differs, and the recorded one there.
+    diverged: Option<(Option<Event>, Option<Event>)>,
+    /// Crossings among the matched events.
+    crossings_matched: u64,
+    read: Read,
+    /// A recorded event that did not parse.
+    error: Option<TraceError>,
+}
+
+/// What is learnt of the recorded events by reading them.
+struct Read {
+    state: crate::replay::Observer,
+    /// The first recorded event the scenario does not allow.
+    contradiction: Option<crate::replay::Contradiction>,
+    crossings: crate::event::Costs,
+    hypotheses: u64,
+    events: u64,
+}
+
+impl Read {
+    fn take(&mut self, e: &Event) {
+        self.events += 1;
+        if let Some(intent) = e.intent() {
+            self.crossings.add(intent);
+        }
+        if matches!(e, Event::Test { .. }) {
+            self.hypotheses += 1;
+        }
+        if self.contradiction.is_none()
+            && let Err(c) = self.state.apply(e)
+        {
+            self.contradiction = Some(c);
+        }
+    }
+}
+
+impl Compare<'_> {
+    /// The next recorded event, read and checked.
+    fn pull(&mut self) -> Result<Option<Event>, TraceError> {
+        let e = self.recorded.next().transpose()?;
+        if let Some(e) = &e {
+            self.read.take(e);
+        }
+        Ok(e)
+    }
 }
 
 impl Sink for Compare<'_> {
     fn event(&mut self, event: &Event) -> Result<(), Halt> {
-        if self.stop_at_end && self.next == self.recorded.len() {
-            return Err(Halt::Stopped);
+        let recorded = match self.pull() {
+            Ok(r) => r,
+            Err(e) => {
+                self.error = Some(e);
+                return Err(Halt::Stopped);
+            }
+        };
+        match recorded {
+            None if self.stop_at_end => Err(Halt::Stopped),
+            Some(r) if r == *event => {
+                self.next += 1;
+                self.crossings_matched += r.is_crossing() as u64;
+                Ok(())
+            }
+            other => {
+                self.diverged = Some((other, Some(event.clone())));
+                Err(Halt::Stopped)
+            }
         }
-        if self.recorded.get(self.next) != Some(event) {
-            self.diverged = Some(event.clone());
-            return Err(Halt::Stopped);
-        }
-        self.next += 1;
-        Ok(())
     }
 }
 
@@ -59,36 +118,7 @@ pub fn verify(trace: &Trace) -> Result<Verdict, TraceError> {
 /// Reruns the trace with `choice` (the recorded one, or a robot program
 /// carrying the recorded oracle) and compares.
 pub fn verify_as(trace: &Trace, choice: &crate::algo::Choice) -> Result<Verdict, TraceError> {
-    if choice.program.is_some_and(|p| p.runner.is_none()) {
-        return Err(TraceError::memory(
-            "a robot program's trace is rerun with its program: give --robot CMD (without it, the trace is only checked against its scenario)",
-        )
-        .about("algorithm"));
-    }
-    let scenario = trace.scenario()?;
-    let mut compare = Compare {
-        recorded: &trace.events,
-        stop_at_end: trace.summary.halt.as_deref() == Some(&Halt::Stopped.to_string()),
-        next: 0,
-        diverged: None,
-    };
-    let outcome = run(&scenario.world, choice, trace.max_crossings, &mut compare);
-    let step = compare.next;
-    if compare.diverged.is_some() || step < trace.events.len() {
-        return Ok(Verdict::Diverged {
-            step: step as u64,
-            recorded: trace.events.get(step).cloned(),
-            fresh: compare.diverged,
-        });
-    }
-    let summary = Summary::from_events(&trace.events, &outcome);
-    if summary != trace.summary {
-        return Ok(Verdict::SummaryDiffers {
-            recorded: trace.summary.clone(),
-            fresh: summary,
-        });
-    }
-    Ok(Verdict::Identical)
+    check_as(trace, choice).map(|r| r.verdict)
 }
 
 /// A verdict with what a person needs to find the spot: the crossing count
@@ -101,6 +131,8 @@ pub struct Report {
     /// The first recorded event the world does not allow (or a summary the
     /// events do not add up to), if any.
     pub contradiction: Option<TraceError>,
+    /// Recorded events read.
+    pub events: u64,
 }
 
 impl Report {
@@ -117,16 +149,87 @@ pub fn check(trace: &Trace) -> Result<Report, TraceError> {
 
 /// [`verify_as`], plus the replay engine's check of every recorded event.
 pub fn check_as(trace: &Trace, choice: &crate::algo::Choice) -> Result<Report, TraceError> {
-    let verdict = verify_as(trace, choice)?;
-    let crossings_before = match &verdict {
-        Verdict::Diverged { step, .. } => Some(trace.crossings_before(*step as usize)),
-        _ => None,
+    let mut events = trace.events.iter().cloned().map(Ok);
+    check_stream(trace, &mut events, choice)
+}
+
+/// [`check_as`] of a trace whose events come one at a time (from
+/// [`super::Stream`]): `head` gives everything but the events. Holds one
+/// replay state and the rerun, never the events.
+pub fn check_stream(
+    head: &Trace,
+    recorded: Recorded<'_>,
+    choice: &crate::algo::Choice,
+) -> Result<Report, TraceError> {
+    if choice.program.is_some_and(|p| p.runner.is_none()) {
+        return Err(TraceError::memory(
+            "a robot program's trace is rerun with its program: give --robot CMD (without it, the trace is only checked against its scenario)",
+        )
+        .about("algorithm"));
+    }
+    let scenario = head.scenario()?;
+    let state = crate::replay::Observer::for_choice(scenario.world.clone(), &head.choice()?);
+    let mut compare = Compare {
+        recorded,
+        stop_at_end: head.summary.halt.as_deref() == Some(&Halt::Stopped.to_string()),
+        next: 0,
+        diverged: None,
+        crossings_matched: 0,
+        read: Read {
+            state,
+            contradiction: None,
+            crossings: Default::default(),
+            hypotheses: 0,
+            events: 0,
+        },
+        error: None,
     };
-    let contradiction = trace.check_events().err();
+    let outcome = run(&scenario.world, choice, head.max_crossings, &mut compare);
+    if let Some(e) = compare.error.take() {
+        return Err(e);
+    }
+    if compare.diverged.is_none()
+        && let Some(more) = compare.pull()?
+    {
+        // The rerun ended where the recording goes on.
+        compare.diverged = Some((Some(more), None));
+    }
+    while compare.pull()?.is_some() {}
+    let step = compare.next;
+    let read = compare.read;
+    let contradiction = match read.contradiction {
+        Some(c) => Some(super::contradiction(c)),
+        None => head.check_summary(&read.state).err(),
+    };
+    let (verdict, crossings_before) = match compare.diverged {
+        Some((recorded, fresh)) => (
+            Verdict::Diverged {
+                step,
+                recorded,
+                fresh,
+            },
+            Some(compare.crossings_matched),
+        ),
+        None => {
+            let fresh = Summary::from_counts(read.crossings, read.hypotheses, &outcome);
+            if fresh == head.summary {
+                (Verdict::Identical, None)
+            } else {
+                (
+                    Verdict::SummaryDiffers {
+                        recorded: head.summary.clone(),
+                        fresh,
+                    },
+                    None,
+                )
+            }
+        }
+    };
     Ok(Report {
         verdict,
         crossings_before,
         contradiction,
+        events: read.events,
     })
 }
 

@@ -56,6 +56,7 @@ mod trace_cli;
 mod trace_fuzz;
 mod trace_golden;
 mod trace_io;
+mod trace_stream;
 mod tui_compare;
 mod tui_keys;
 mod tui_pseudocode;

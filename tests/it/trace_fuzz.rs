@@ -113,7 +113,22 @@ fn check(original: &Trace, bytes: &[u8]) {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("m.ron");
     std::fs::write(&path, bytes).unwrap();
-    let file = match trace::read(&path) {
+    // Streaming the file and parsing its whole text agree: the same trace,
+    // or the same error at the same place.
+    let streamed = trace::read(&path);
+    if let Ok(text) = std::str::from_utf8(bytes) {
+        let whole = trace::from_str(text, &clew::text::path(&path));
+        match (&streamed, &whole) {
+            (Ok(f), Ok(t)) => assert_eq!(&f.trace, t),
+            (Err(a), Err(b)) => assert_eq!(a.to_string(), b.to_string()),
+            (a, b) => panic!(
+                "streamed {:?}, whole {:?}",
+                a.as_ref().map(|_| ()),
+                b.as_ref().map(|_| ())
+            ),
+        }
+    }
+    let file = match streamed {
         Ok(f) => f,
         Err(e) => {
             let s = e.to_string();

@@ -40,7 +40,7 @@ fn every_algorithm_round_trips_through_text_and_gzip() {
             let f = trace::read(&p).unwrap();
             assert_eq!(f.trace, t);
             assert_eq!(f.gzipped, name.ends_with(".gz"));
-            assert_eq!(f.text, text);
+            assert_eq!(f.text_bytes, text.len() as u64);
         }
         assert_eq!(trace::verify(&t).unwrap(), Verdict::Identical);
     }

@@ -1,0 +1,474 @@
+//! Reading a trace as a stream, so that reading holds one line of the file,
+//! not the file.
+//!
+//! clew writes the event tokens one quoted line per text line, between
+//! `    events: [` and `    ],`, after everything else (format, scenario,
+//! algorithm, summary). The head up to the events is parsed whole, by the
+//! same parser as any trace text; the event lines are parsed as they are
+//! asked for. A file laid out otherwise (edited by hand) is read whole as
+//! before, up to [`MAX_HEAD`], and gives the same events and the same errors.
+
+use super::io::{MAX_HEAD, MAX_TEXT, from_str, read_whole};
+use super::{Trace, TraceError, codec};
+use crate::event::Event;
+use flate2::read::MultiGzDecoder;
+use std::cell::Cell;
+use std::io::{BufRead, BufReader, Read};
+use std::path::{Path, PathBuf};
+use std::rc::Rc;
+
+const EVENTS_OPEN: &str = "    events: [";
+const EVENTS_CLOSE: &str = "    ],";
+/// The most text read after the events (comments, the closing bracket).
+const MAX_TAIL: usize = 1 << 20;
+
+/// A trace file being read: its head now, its events one at a time
+/// (an iterator of events, stopping at the first error).
+pub struct Stream {
+    /// The trace without its events.
+    pub head: Trace,
+    /// The text before the events (the whole text of a file read whole), for
+    /// pointing at a field.
+    pub(super) head_text: String,
+    file: Text,
+    /// Events of the line being handed out, in reverse order.
+    pending: Vec<Event>,
+    /// Events handed out.
+    given: u64,
+    state: State,
+}
+
+/// The file as lines of text.
+struct Text {
+    origin: String,
+    gzipped: bool,
+    path: PathBuf,
+    input: Box<dyn BufRead>,
+    /// Bytes read from the file (compressed, when gzipped).
+    disk: Rc<Cell<u64>>,
+    /// Text read so far (after gunzip).
+    text: u64,
+    line_no: usize,
+    /// Line and column of the last character read.
+    end: (usize, usize),
+    buf: Vec<u8>,
+}
+
+enum State {
+    /// Reading clew's event lines.
+    Lines,
+    /// The file was read whole; the events not yet handed out.
+    Whole(std::vec::IntoIter<Event>),
+    /// The events ended (or failed): nothing more.
+    Ended,
+}
+
+/// What one line of the events list held.
+enum Line {
+    Events,
+    Close,
+    /// Not a line as clew writes it.
+    Other,
+}
+
+/// Counts the bytes read through it, for the size on disk of a pipe or a
+/// gzipped file.
+struct Counted<R> {
+    inner: R,
+    count: Rc<Cell<u64>>,
+}
+
+impl<R: Read> Read for Counted<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        self.count.set(self.count.get() + n as u64);
+        Ok(n)
+    }
+}
+
+impl Stream {
+    /// Opens a trace file (gzipped or not, whatever its name) and reads its
+    /// head: everything but the events, checked.
+    pub fn open(path: &Path) -> Result<Stream, TraceError> {
+        let mut file = Text::open(path)?;
+        let mut head = String::new();
+        loop {
+            let Some(line) = file.read_line(MAX_HEAD, "a trace's head (all before its events)")?
+            else {
+                // No event lines as clew writes them: the whole file is in
+                // `head`, parsed as any trace text.
+                let trace = from_str(&head, &file.origin)?;
+                return Ok(Stream::whole(file, trace, head, 0));
+            };
+            head.push_str(&line);
+            let open = line.trim_end_matches(['\n', '\r']) == EVENTS_OPEN;
+            file.buf = line.into_bytes();
+            if open {
+                break;
+            }
+        }
+        // The head with an empty events list closed after it: the same
+        // parser and the same checks as a whole file, and errors in the head
+        // keep their line and column.
+        let closed = format!("{head}    ],\n)\n");
+        match from_str(&closed, &file.origin) {
+            Ok(head) => Ok(Stream {
+                head,
+                head_text: closed,
+                file,
+                pending: Vec::new(),
+                given: 0,
+                state: State::Lines,
+            }),
+            Err(e) => match file.reread() {
+                Some(Ok((trace, text))) => Ok(Stream::whole(file, trace, text, 0)),
+                Some(Err(whole)) => Err(whole),
+                None => Err(e),
+            },
+        }
+    }
+
+    /// Serves the events of a trace read whole, after the first `given`.
+    fn whole(file: Text, mut trace: Trace, text: String, given: u64) -> Stream {
+        let mut events = std::mem::take(&mut trace.events).into_iter();
+        for _ in 0..given {
+            events.next();
+        }
+        Stream {
+            head: trace,
+            head_text: text,
+            file,
+            pending: Vec::new(),
+            given,
+            state: State::Whole(events),
+        }
+    }
+
+    /// Reads the next line of the events list into `pending`.
+    fn next_line(&mut self) -> Result<Line, TraceError> {
+        let file = &mut self.file;
+        let Some(line) = file.read_line(MAX_TEXT, "traces")? else {
+            return Err(file.truncated(file.end.0, file.end.1));
+        };
+        let text = line.trim_end_matches(['\n', '\r']);
+        let kind = if text == EVENTS_CLOSE {
+            Line::Close
+        } else {
+            let tokens = text.trim_start();
+            let indent = text.len() - tokens.len();
+            match tokens.strip_prefix('"').and_then(|r| r.strip_suffix("\",")) {
+                Some(inner) if !inner.contains(['"', '\\']) => {
+                    let before = self.pending.len();
+                    codec::parse_line(inner, &mut self.pending).map_err(|bad| {
+                        let col = text[..indent + 1 + bad.offset].chars().count() + 1;
+                        let mut err = TraceError::new(
+                            &file.origin,
+                            Some((file.line_no, col)),
+                            format!("{}; fix the token or re-record the trace", bad.message),
+                        );
+                        err.event = Some(self.given + (self.pending.len() - before) as u64);
+                        err
+                    })?;
+                    self.pending[before..].reverse();
+                    Line::Events
+                }
+                _ => Line::Other,
+            }
+        };
+        file.buf = line.into_bytes();
+        Ok(kind)
+    }
+
+    /// The next event, `None` at the end.
+    fn next_event(&mut self) -> Result<Option<Event>, TraceError> {
+        loop {
+            if let Some(e) = self.pending.pop() {
+                self.given += 1;
+                return Ok(Some(e));
+            }
+            match &mut self.state {
+                State::Ended => return Ok(None),
+                State::Whole(events) => {
+                    let e = events.next();
+                    self.given += e.is_some() as u64;
+                    return Ok(e);
+                }
+                State::Lines => {}
+            }
+            match self.next_line()? {
+                Line::Events => {}
+                Line::Close => {
+                    self.file.read_tail()?;
+                    self.state = State::Ended;
+                }
+                Line::Other => {
+                    let (trace, text) = match self.file.reread() {
+                        Some(read) => read?,
+                        None => {
+                            return Err(TraceError::new(
+                                &self.file.origin,
+                                Some((self.file.line_no, 1)),
+                                "not a line of event tokens as clew writes them (one quoted string a line, ending `\",`); fix it or re-record the trace",
+                            ));
+                        }
+                    };
+                    let mut events = trace.events.into_iter();
+                    for _ in 0..self.given {
+                        events.next();
+                    }
+                    self.head_text = text;
+                    self.state = State::Whole(events);
+                }
+            }
+        }
+    }
+
+    /// What points errors into this file.
+    pub fn locator(&self) -> super::io::Locator {
+        super::io::Locator {
+            origin: self.file.origin.clone(),
+            path: self.file.path.clone(),
+            head: self.head_text.clone(),
+        }
+    }
+
+    /// Events handed out so far.
+    pub fn given(&self) -> u64 {
+        self.given
+    }
+
+    /// Whether the file is gzipped.
+    pub fn gzipped(&self) -> bool {
+        self.file.gzipped
+    }
+
+    /// The file's name, as errors give it.
+    pub fn origin(&self) -> &str {
+        &self.file.origin
+    }
+
+    /// Bytes read from the file so far: its size on disk once the events
+    /// are read.
+    pub fn disk_bytes(&self) -> u64 {
+        self.file.disk.get()
+    }
+
+    /// Text read so far (after gunzip): its size once the events are read.
+    pub fn text_bytes(&self) -> u64 {
+        match self.state {
+            State::Whole(_) => self.head_text.len() as u64,
+            _ => self.file.text,
+        }
+    }
+
+    /// Where the token of event `index` is written, reading on from here
+    /// (a fresh stream finds any event).
+    pub fn locate_event(mut self, index: u64) -> Option<(usize, usize)> {
+        if let State::Whole(_) = self.state {
+            return super::locate::locate_event(&self.head_text, index);
+        }
+        let mut left = index.checked_sub(self.given)?;
+        loop {
+            let line = self.file.read_line(MAX_TEXT, "traces").ok()??;
+            let text = line.trim_end_matches(['\n', '\r']);
+            if text == EVENTS_CLOSE {
+                return None;
+            }
+            for tok in text
+                .trim_start()
+                .trim_start_matches('"')
+                .split_ascii_whitespace()
+            {
+                if left == 0 {
+                    let offset = tok.as_ptr() as usize - text.as_ptr() as usize;
+                    return Some((self.file.line_no, text[..offset].chars().count() + 1));
+                }
+                left -= 1;
+            }
+        }
+    }
+}
+
+impl Text {
+    fn open(path: &Path) -> Result<Text, TraceError> {
+        let origin = crate::text::path(path);
+        let fail = |message: String| TraceError::new(&origin, None, message);
+        let file =
+            std::fs::File::open(path).map_err(|e| fail(format!("cannot read the file: {e}")))?;
+        if file.metadata().is_ok_and(|m| m.is_dir()) {
+            return Err(fail("is a directory; give a file".into()));
+        }
+        let disk = Rc::new(Cell::new(0));
+        let mut raw = BufReader::with_capacity(
+            1 << 16,
+            Counted {
+                inner: file,
+                count: disk.clone(),
+            },
+        );
+        let start = raw
+            .fill_buf()
+            .map_err(|e| fail(format!("cannot read the file: {e}")))?;
+        let gzipped = start.starts_with(&[0x1f, 0x8b]);
+        let input: Box<dyn BufRead> = if gzipped {
+            Box::new(BufReader::with_capacity(1 << 16, MultiGzDecoder::new(raw)))
+        } else {
+            Box::new(raw)
+        };
+        Ok(Text {
+            origin,
+            gzipped,
+            path: path.to_path_buf(),
+            input,
+            disk,
+            text: 0,
+            line_no: 0,
+            end: (1, 1),
+            buf: Vec::new(),
+        })
+    }
+
+    /// The file read again whole, when it is a file that can be (not a
+    /// pipe) and is small enough: for a layout clew does not write.
+    fn reread(&self) -> Option<Result<(Trace, String), TraceError>> {
+        if !self.path.is_file() {
+            return None;
+        }
+        Some(read_whole(&self.path, MAX_HEAD).and_then(|(text, _, _)| {
+            let trace = from_str(&text, &self.origin)?;
+            Ok((trace, text))
+        }))
+    }
+
+    /// The next line of text, `None` at the end; the text may not pass
+    /// `limit` (`what` names what is limited).
+    fn read_line(&mut self, limit: u64, what: &str) -> Result<Option<String>, TraceError> {
+        let mut buf = std::mem::take(&mut self.buf);
+        buf.clear();
+        let room = limit.saturating_sub(self.text);
+        let n = (&mut self.input)
+            .take(room.saturating_add(1))
+            .read_until(b'\n', &mut buf)
+            .map_err(|e| {
+                let message = if self.gzipped {
+                    format!("the gzip data is damaged or truncated ({e}); re-record the trace")
+                } else {
+                    format!("cannot read the file: {e}")
+                };
+                TraceError::new(&self.origin, None, message)
+            })?;
+        if n == 0 {
+            return Ok(None);
+        }
+        self.text += n as u64;
+        self.line_no += 1;
+        if self.text > limit {
+            return Err(TraceError::new(
+                &self.origin,
+                None,
+                format!(
+                    "the trace text is over {}; clew reads {what} up to that size",
+                    crate::fsio::size(limit)
+                ),
+            ));
+        }
+        let line = String::from_utf8(buf).map_err(|e| {
+            let valid = String::from_utf8_lossy(&e.as_bytes()[..e.utf8_error().valid_up_to()])
+                .chars()
+                .count();
+            let what = if self.gzipped {
+                "not a trace: the gzipped content is binary data, not text"
+            } else {
+                "not a trace: binary data (neither text nor gzip)"
+            };
+            TraceError::new(
+                &self.origin,
+                Some((self.line_no, valid + 1)),
+                format!(
+                    "{what}; give a file written by `clew run SCENARIO --algo NAME --trace-out FILE`"
+                ),
+            )
+        })?;
+        // Where the parser of whole texts puts an early end: at the last
+        // character.
+        self.end = (self.line_no, line.chars().count());
+        Ok(Some(line))
+    }
+
+    /// After the events: the closing bracket, then nothing but blanks and
+    /// comments.
+    fn read_tail(&mut self) -> Result<(), TraceError> {
+        let first = self.line_no + 1;
+        let mut tail = String::new();
+        while let Some(line) = self.read_line(MAX_TEXT, "traces")? {
+            tail.push_str(&line);
+            if tail.len() > MAX_TAIL {
+                break;
+            }
+        }
+        let at = |offset: usize| {
+            let (l, c) = super::locate::line_col(&tail, offset);
+            (first + l - 1, c)
+        };
+        let rest = skip_blanks(&tail);
+        let Some(after) = rest.strip_prefix(')') else {
+            let offset = tail.len() - rest.len();
+            let (l, c) = at(offset);
+            return Err(if rest.is_empty() {
+                self.truncated(l, c)
+            } else {
+                TraceError::new(
+                    &self.origin,
+                    Some((l, c)),
+                    "the trace goes on after its events; clew writes the events last: re-record the trace",
+                )
+            });
+        };
+        let rest = skip_blanks(after);
+        if !rest.is_empty() {
+            return Err(TraceError::new(
+                &self.origin,
+                Some(at(tail.len() - rest.len())),
+                "text follows the end of the trace; remove it (or re-record the trace)",
+            ));
+        }
+        Ok(())
+    }
+
+    fn truncated(&self, line: usize, col: usize) -> TraceError {
+        TraceError::new(
+            &self.origin,
+            Some((line, col)),
+            "the file ends before the trace does (truncated?); re-record the trace",
+        )
+    }
+}
+
+impl Iterator for Stream {
+    type Item = Result<Event, TraceError>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        match self.next_event() {
+            Ok(e) => e.map(Ok),
+            Err(e) => {
+                self.state = State::Ended;
+                self.pending.clear();
+                Some(Err(e))
+            }
+        }
+    }
+}
+
+/// Blanks and comments skipped.
+fn skip_blanks(mut rest: &str) -> &str {
+    loop {
+        rest = rest.trim_start();
+        if let Some(r) = rest.strip_prefix("//") {
+            rest = r.split_once('\n').map_or("", |(_, r)| r);
+        } else if let Some(r) = rest.strip_prefix("/*") {
+            rest = r.split_once("*/").map_or("", |(_, r)| r);
+        } else {
+            return rest;
+        }
+    }
+}
