@@ -66,8 +66,8 @@ pub fn run(args: ExportArgs) -> CliResult {
             "export: nothing to write; add --svg DIR and/or --cast FILE",
         ));
     }
-    let file = clew::trace::read(&args.trace).map_err(Failure::input)?;
-    let (timeline, scenario, choice) = file.open().map_err(Failure::input)?;
+    let (timeline, scenario, choice, trace) =
+        clew::trace::load_timeline(&args.trace).map_err(Failure::input)?;
     let every = args.every.map(|n| usize::try_from(n).unwrap_or(usize::MAX));
     let frames = clew::export::frames(&timeline, every);
     if frames.len() > MAX_FRAMES {
@@ -108,9 +108,9 @@ pub fn run(args: ExportArgs) -> CliResult {
         let run = Run {
             scenario,
             choice,
-            max_crossings: file.trace.max_crossings,
+            max_crossings: trace.max_crossings,
         };
-        let mut app = App::replay(run, timeline, file.trace);
+        let mut app = App::replay(run, timeline, trace);
         let text = clew::tui::cast::cast(&mut app, &positions, args.width, args.height, &title);
         clew::fsio::write_atomic(path, text.as_bytes(), args.force).map_err(Failure::write)?;
         println!(

@@ -123,14 +123,14 @@ pub fn step(args: StepArgs) -> CliResult {
 /// against its scenario before the screen opens.
 pub fn replay(args: ReplayArgs) -> CliResult {
     need_terminal("clew replay")?;
-    let file = clew::trace::read(&args.trace).map_err(Failure::input)?;
-    let (timeline, scenario, choice) = file.open().map_err(Failure::input)?;
+    let (timeline, scenario, choice, trace) =
+        clew::trace::load_timeline(&args.trace).map_err(Failure::input)?;
     let run = Run {
         scenario,
         choice,
-        max_crossings: file.trace.max_crossings,
+        max_crossings: trace.max_crossings,
     };
-    let mut app = App::replay(run, timeline, file.trace);
+    let mut app = App::replay(run, timeline, trace);
     app.replaying(&args.trace);
     args.save.apply(&mut app);
     clew::tui::run_in_terminal(&mut app).map_err(|e| stepper_failed("the stepper", &e))

@@ -53,12 +53,7 @@ impl Timeline {
         choice: &crate::algo::Choice,
         events: Vec<Event>,
     ) -> Result<Timeline, Contradiction> {
-        let mut t = Timeline::for_choice(world, choice);
-        t.events.reserve(events.len());
-        for e in events {
-            t.push(e)?;
-        }
-        Ok(t)
+        Timeline::for_choice(world, choice).adopt(events)
     }
 
     /// A timeline of recorded events, each checked against the world.
@@ -67,12 +62,21 @@ impl Timeline {
         length: StringLength,
         events: Vec<Event>,
     ) -> Result<Timeline, Contradiction> {
-        let mut t = Timeline::new(world, length);
-        t.events.reserve(events.len());
-        for e in events {
-            t.push(e)?;
+        Timeline::new(world, length).adopt(events)
+    }
+
+    /// This empty timeline with `events` checked and taken in, the vector
+    /// kept as it is: a loaded run is held once, not copied.
+    fn adopt(mut self, events: Vec<Event>) -> Result<Timeline, Contradiction> {
+        debug_assert!(self.events.is_empty());
+        self.events = events;
+        for i in 0..self.events.len() {
+            let e = &self.events[i];
+            self.head.apply(e)?;
+            self.steps.push(e);
+            self.checkpoint_after(i + 1);
         }
-        Ok(t)
+        Ok(self)
     }
 
     /// Appends an event (e.g. as a live run produces it), checking it.
@@ -80,8 +84,13 @@ impl Timeline {
         self.head.apply(&event)?;
         self.steps.push(&event);
         self.events.push(event);
-        if self.events.len() >= self.next_checkpoint {
-            let at = self.events.len();
+        self.checkpoint_after(self.events.len());
+        Ok(())
+    }
+
+    /// Keeps a checkpoint after `at` events when one is due.
+    fn checkpoint_after(&mut self, at: usize) {
+        if at >= self.next_checkpoint {
             let weight = self.head.weight();
             let last = self.checkpoints.last().map_or(0, |c| c.0);
             if at - last >= weight / 2 {
@@ -91,7 +100,6 @@ impl Timeline {
                 self.next_checkpoint = last + weight / 2;
             }
         }
-        Ok(())
     }
 
     pub fn events(&self) -> &[Event] {

@@ -382,6 +382,38 @@ pub fn read(path: &Path) -> Result<File, TraceError> {
     })
 }
 
+/// A trace file made ready for replay: the timeline built as the events are
+/// read (so the events are held once, in the timeline), the scenario, the
+/// algorithm, and the trace without its events. Every event is checked
+/// against the scenario, and the summary against the events; errors are
+/// located in the file.
+pub fn load_timeline(
+    path: &Path,
+) -> Result<
+    (
+        crate::replay::Timeline,
+        crate::scenario::Scenario,
+        crate::algo::Choice,
+        Trace,
+    ),
+    TraceError,
+> {
+    let mut stream = super::Stream::open(path)?;
+    let at = stream.locator();
+    let head = stream.head.clone();
+    let choice = head.choice().map_err(|e| at.locate(e))?;
+    let scenario = head.scenario().map_err(|e| at.locate(e))?;
+    let mut timeline = crate::replay::Timeline::for_choice(scenario.world.clone(), &choice);
+    for e in stream.by_ref() {
+        timeline
+            .push(e?)
+            .map_err(|c| at.locate(super::contradiction(c)))?;
+    }
+    head.check_summary(timeline.head())
+        .map_err(|e| at.locate(e))?;
+    Ok((timeline, scenario, choice, head))
+}
+
 /// The whole text of a trace file, at most `limit` bytes of it (after
 /// gunzip): `(text, bytes on disk, gzipped)`.
 pub(super) fn read_whole(path: &Path, limit: u64) -> Result<(String, u64, bool), TraceError> {

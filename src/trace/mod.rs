@@ -16,8 +16,8 @@ mod verify;
 
 pub use info::Info;
 pub use io::{
-    File, Locator, MAX_HEAD, MAX_TEXT, from_str, load, read, save, save_checked, to_string,
-    write_atomic,
+    File, Locator, MAX_HEAD, MAX_TEXT, from_str, load, load_timeline, read, save, save_checked,
+    to_string, write_atomic,
 };
 pub use locate::{field as locate_field, locate_event};
 pub use record::Recorder;
