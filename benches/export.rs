@@ -74,7 +74,7 @@ fn main() {
             let t = Instant::now();
             std::hint::black_box(clew::replay::pseudocode::current(
                 "movable-epsilon",
-                &timeline.events()[..p],
+                &timeline.prefix(p),
                 obs,
             ));
             lines.push(t.elapsed());

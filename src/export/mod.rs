@@ -12,7 +12,7 @@ pub fn frames(timeline: &Timeline, every: Option<usize>) -> Vec<usize> {
     match every {
         None => timeline
             .events()
-            .iter()
+            .iter(0..timeline.len())
             .enumerate()
             .filter(|(_, e)| e.is_augmentation())
             .map(|(i, _)| i + 1)

@@ -253,7 +253,7 @@ pub(super) fn caption(out: &mut String, f: &Frame) {
     let total = f.timeline.crossing_count();
     let event = match f.pos.checked_sub(1) {
         Some(i) => {
-            let event = &f.timeline.events()[i];
+            let event = &f.timeline.event(i);
             match f.before {
                 Some(before) => narrate_for(event, before, f.algorithm),
                 None => narrate_for(event, &f.timeline.at(i), f.algorithm),

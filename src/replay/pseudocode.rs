@@ -7,7 +7,7 @@
 //! algorithm. The current line is read from the events only: the last event
 //! applied, the last narration before it, and the observer state there.
 
-use super::Observer;
+use super::{EventSeq, Observer};
 use crate::body::StringLength;
 use crate::event::{Event, Intent};
 
@@ -328,58 +328,76 @@ impl Span {
 
 /// What the lines are read from: the events applied (`events`, the last one
 /// the current) and the observer state after them.
+/// A sequence of events by reference, so that a slice too is read through
+/// one `dyn` (a slice is unsized).
+struct By<'a, E: ?Sized>(&'a E);
+
+impl<E: EventSeq + ?Sized> EventSeq for By<'_, E> {
+    fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    fn get(&self, i: usize) -> Event {
+        self.0.get(i)
+    }
+}
+
 struct Ctx<'a> {
-    events: &'a [Event],
+    events: &'a dyn EventSeq,
     obs: &'a Observer,
 }
 
 impl Ctx<'_> {
-    fn last(&self) -> Option<&Event> {
-        self.events.last()
+    fn get(&self, i: usize) -> Event {
+        self.events.get(i)
+    }
+
+    fn last(&self) -> Option<Event> {
+        self.events.len().checked_sub(1).map(|i| self.get(i))
     }
 
     /// The event before the current one.
-    fn previous(&self) -> Option<&Event> {
-        self.events.len().checked_sub(2).map(|i| &self.events[i])
+    fn previous(&self) -> Option<Event> {
+        self.events.len().checked_sub(2).map(|i| self.get(i))
     }
 
     /// Whether anything was explored yet (the set-up is over).
     fn started(&self) -> bool {
-        self.events
-            .iter()
-            .any(|e| matches!(e, Event::Explore { .. }))
+        (0..self.events.len()).any(|i| matches!(self.get(i), Event::Explore { .. }))
     }
 
-    /// The events since the last Explore (inclusive).
-    fn since_explore(&self) -> &[Event] {
-        let at = self
-            .events
-            .iter()
-            .rposition(|e| matches!(e, Event::Explore { .. }))
-            .unwrap_or(0);
-        &self.events[at..]
+    /// Where the events since the last Explore start (inclusive).
+    fn explored_at(&self) -> usize {
+        (0..self.events.len())
+            .rev()
+            .find(|&i| matches!(self.get(i), Event::Explore { .. }))
+            .unwrap_or(0)
+    }
+
+    /// The events since the last Explore (inclusive), latest first.
+    fn since_explore_backwards(&self) -> impl Iterator<Item = Event> + '_ {
+        (self.explored_at()..self.events.len())
+            .rev()
+            .map(|i| self.get(i))
     }
 
     /// The algorithm's latest narration since the last Explore.
-    fn narration(&self) -> Option<&Event> {
-        self.since_explore().iter().rev().find(|e| !e.is_physical())
+    fn narration(&self) -> Option<Event> {
+        self.since_explore_backwards().find(|e| !e.is_physical())
     }
 
     /// The latest augmentation since the last Explore.
-    fn augmented(&self) -> Option<&Event> {
-        self.since_explore()
-            .iter()
-            .rev()
-            .find(|e| e.is_augmentation())
+    fn augmented(&self) -> Option<Event> {
+        self.since_explore_backwards().find(|e| e.is_augmentation())
     }
 
     /// For the string searches: whether the events since the last Explore
     /// show a search back along the string (the Drop followed by a Visit)
     /// rather than a tour of vertices off the string (Drop then a crossing).
     fn searched_along_string(&self) -> Option<bool> {
-        let since = self.since_explore();
-        let drop = since.iter().position(|e| matches!(e, Event::Drop))?;
-        match since.get(drop + 1) {
+        let len = self.events.len();
+        let drop = (self.explored_at()..len).find(|&i| matches!(self.get(i), Event::Drop))?;
+        match (drop + 1 < len).then(|| self.get(drop + 1)) {
             Some(Event::Visit { .. }) => Some(true),
             Some(_) => Some(false),
             // The Drop is the current event: read v_u's string, as the
@@ -407,9 +425,13 @@ fn other_string_here(obs: &Observer) -> bool {
 /// The lines of `algorithm`'s listing that the last of `events` executes,
 /// `obs` being the state after them; `None` before anything happened, or
 /// for an event no line describes.
-pub fn current(algorithm: &str, events: &[Event], obs: &Observer) -> Option<Span> {
-    let ctx = Ctx { events, obs };
-    let last = ctx.last()?;
+pub fn current<E: EventSeq + ?Sized>(algorithm: &str, events: &E, obs: &Observer) -> Option<Span> {
+    let events = By(events);
+    let ctx = Ctx {
+        events: &events,
+        obs,
+    };
+    let last = &ctx.last()?;
     match algorithm {
         "fixed-epsilon" => fixed_epsilon(&ctx, last),
         "movable-epsilon" => movable_epsilon(&ctx, last),

@@ -1,6 +1,6 @@
 //! A run's events with checkpoints, for seeking to any step in both directions.
 
-use super::{Contradiction, Observer, Steps};
+use super::{Contradiction, Events, Observer, Steps};
 use crate::body::StringLength;
 use crate::event::Event;
 use crate::world::World;
@@ -12,7 +12,7 @@ const EVERY: usize = 2048;
 
 #[derive(Clone)]
 pub struct Timeline {
-    events: Vec<Event>,
+    events: Events,
     /// `(applied, state after that many events)`, by increasing `applied`,
     /// the first at 0. Spaced by `max(EVERY, weight / 2)`: a seek then costs
     /// about one clone of the state, and all checkpoints together stay within
@@ -33,7 +33,7 @@ impl Timeline {
     /// An empty timeline from the state `head`, its first checkpoint.
     fn starting(head: Observer) -> Timeline {
         Timeline {
-            events: Vec::new(),
+            events: Events::default(),
             checkpoints: vec![(0, head.clone())],
             steps: Steps::default(),
             head,
@@ -65,17 +65,12 @@ impl Timeline {
         Timeline::new(world, length).adopt(events)
     }
 
-    /// This empty timeline with `events` checked and taken in, the vector
-    /// kept as it is: a loaded run is held once, not copied.
+    /// This empty timeline with `events` checked and taken in.
     fn adopt(mut self, events: Vec<Event>) -> Result<Timeline, Contradiction> {
-        debug_assert!(self.events.is_empty());
-        self.events = events;
-        for i in 0..self.events.len() {
-            let e = &self.events[i];
-            self.head.apply(e)?;
-            self.steps.push(e);
-            self.checkpoint_after(i + 1);
+        for e in events {
+            self.push(e)?;
         }
+        self.events.shrink_to_fit();
         Ok(self)
     }
 
@@ -83,9 +78,22 @@ impl Timeline {
     pub fn push(&mut self, event: Event) -> Result<(), Contradiction> {
         self.head.apply(&event)?;
         self.steps.push(&event);
-        self.events.push(event);
+        if let Err(event) = self.events.push(event) {
+            return Err(Contradiction {
+                index: self.events.len() as u64,
+                crossings: self.steps.crossing_count() as u64,
+                event,
+                message: "a replay holds at most 2^30 events other than crossings; bound the run with --max-crossings".into(),
+            });
+        }
         self.checkpoint_after(self.events.len());
         Ok(())
+    }
+
+    /// Gives back the memory the events' growth left unused (once a run is
+    /// all loaded).
+    pub fn shrink_to_fit(&mut self) {
+        self.events.shrink_to_fit();
     }
 
     /// Keeps a checkpoint after `at` events when one is due.
@@ -102,8 +110,22 @@ impl Timeline {
         }
     }
 
-    pub fn events(&self) -> &[Event] {
+    /// All the events.
+    pub fn events(&self) -> &Events {
         &self.events
+    }
+
+    /// Event `i` (0-based; the one that position `i + 1` has just applied).
+    pub fn event(&self, i: usize) -> Event {
+        self.events.get(i)
+    }
+
+    /// The first `len` events, as the pseudocode reads them.
+    pub fn prefix(&self, len: usize) -> super::Prefix<'_> {
+        super::Prefix {
+            events: &self.events,
+            len: len.min(self.events.len()),
+        }
     }
 
     pub fn len(&self) -> usize {
@@ -172,9 +194,9 @@ impl Timeline {
     }
 
     fn replay(&self, state: &mut Observer, from: usize, to: usize) {
-        for e in &self.events[from..to] {
+        for e in self.events.iter(from..to) {
             state
-                .apply(e)
+                .apply(&e)
                 .expect("events were checked when they were pushed");
         }
     }
@@ -186,19 +208,16 @@ impl Timeline {
 
     /// The first position after `from` whose last event satisfies `pred`.
     pub fn next_where(&self, from: usize, pred: impl Fn(&Event) -> bool) -> Option<usize> {
-        self.events
-            .iter()
-            .enumerate()
-            .skip(from)
-            .find(|(_, e)| pred(e))
-            .map(|(i, _)| i + 1)
+        (from..self.events.len())
+            .find(|&i| pred(&self.events.get(i)))
+            .map(|i| i + 1)
     }
 
     /// The last position before `from` whose last event satisfies `pred`.
     pub fn prev_where(&self, from: usize, pred: impl Fn(&Event) -> bool) -> Option<usize> {
-        self.events[..from.saturating_sub(1).min(self.events.len())]
-            .iter()
-            .rposition(pred)
+        (0..from.saturating_sub(1).min(self.events.len()))
+            .rev()
+            .find(|&i| pred(&self.events.get(i)))
             .map(|i| i + 1)
     }
 }

@@ -326,7 +326,7 @@ impl App {
 
     /// Notes the event just before position `at` for the jumps.
     fn mark(&mut self, at: usize) {
-        let e = &self.timeline.events()[at - 1];
+        let e = &self.timeline.event(at - 1);
         if e.is_augmentation() {
             self.augmentations.push(at);
             self.augmentation_marks.push((

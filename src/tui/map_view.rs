@@ -72,7 +72,7 @@ impl MapView {
         }
         let events = timeline.events();
         while !self.too_big && self.frames.len() <= augmentations && self.read < events.len() {
-            match &events[self.read] {
+            match &events.get(self.read) {
                 Event::Explore { e } => self.e = Some((e.v as usize, e.door as usize)),
                 Event::NonLoop { degree } => {
                     if let Some((v, d)) = self.e.take() {

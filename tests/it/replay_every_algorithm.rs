@@ -162,8 +162,8 @@ fn checkpoints_stay_few_when_the_string_grows_with_the_run() {
     assert!(t.checkpoint_count() < n / 2048, "{}", t.checkpoint_count());
     let k = n / 3;
     let mut fresh = Observer::new(Arc::clone(&w), clew::body::StringLength::Unbounded);
-    for e in &t.events()[..k] {
-        fresh.apply(e).unwrap();
+    for e in t.events().iter(0..k) {
+        fresh.apply(&e).unwrap();
     }
     assert_same(&t.at(k), &fresh, "long walk");
 }

@@ -122,8 +122,9 @@ fn at_shows_the_replayed_state_for_every_algorithm() {
         // A step whose crossing led to a rejection, where there is one.
         let rejected = (1..total).find(|&k| {
             let p = timeline.step_position(k);
-            timeline.events()[..p]
-                .iter()
+            timeline
+                .events()
+                .iter(0..p)
                 .rev()
                 .take_while(|e| !e.is_crossing())
                 .any(|e| matches!(e, clew::event::Event::Reject { .. }))

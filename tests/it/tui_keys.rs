@@ -31,8 +31,8 @@ fn press(app: &mut App, keys: &[KeyCode]) {
 fn fresh(app: &App) -> Observer {
     let s = &app.timeline().head();
     let mut o = Observer::new(Arc::clone(s.world()), s.body().string().length());
-    for e in &app.timeline().events()[..app.position()] {
-        o.apply(e).unwrap();
+    for e in app.timeline().events().iter(0..app.position()) {
+        o.apply(&e).unwrap();
     }
     o
 }
@@ -61,7 +61,7 @@ fn keys_step_jump_and_go_to() {
     assert_eq!(app.step(), 3);
     assert_consistent(&app);
     // Step k stands just before crossing k + 1.
-    assert!(app.timeline().events()[app.position()].is_crossing());
+    assert!(app.timeline().events().is_crossing(app.position()));
 
     press(&mut app, &[KeyCode::Left]);
     assert_eq!(app.step(), 2);
@@ -108,7 +108,7 @@ fn keys_step_jump_and_go_to() {
     assert_eq!(app.step(), 0);
     // Step 0 holds what comes before the first crossing, up to it.
     let start = app.position();
-    assert!(start > 0 && app.timeline().events()[start].is_crossing());
+    assert!(start > 0 && app.timeline().events().is_crossing(start));
     press(&mut app, &[KeyCode::Left]);
     assert_eq!(app.position(), start, "no step before the start");
 
@@ -344,7 +344,7 @@ fn save_writes_a_trace_that_replays_to_the_same_screen() {
     assert!(name.ends_with(".ron"), "{name}");
 
     let trace = clew::trace::load(&first).unwrap();
-    assert_eq!(trace.events, app.timeline().events());
+    assert_eq!(trace.events, app.timeline().events().to_vec());
     assert_eq!(trace.summary.total, app.total() as u64);
     let run = clew::tui::Run {
         scenario: trace.scenario().unwrap(),
@@ -365,7 +365,7 @@ fn save_writes_a_trace_that_replays_to_the_same_screen() {
     let again = replayed.save_now().unwrap();
     assert_eq!(
         clew::trace::load(&again).unwrap().events,
-        app.timeline().events()
+        app.timeline().events().to_vec()
     );
 }
 
@@ -394,7 +394,7 @@ fn a_live_run_is_saved_only_once_it_has_ended() {
     let path = app.save_now().unwrap();
     let trace = clew::trace::load(&path).unwrap();
     assert!(trace.summary.correct);
-    assert_eq!(trace.events, app.timeline().events());
+    assert_eq!(trace.events, app.timeline().events().to_vec());
 }
 
 /// A run too long to keep is stopped at the cap, says so, and what was
@@ -520,7 +520,7 @@ fn shift_s_saves_gzipped() {
     let path = status.split_whitespace().nth(1).unwrap();
     assert!(path.ends_with(".ron.gz"), "{status}");
     let trace = clew::trace::load(std::path::Path::new(path)).unwrap();
-    assert_eq!(trace.events, app.timeline().events());
+    assert_eq!(trace.events, app.timeline().events().to_vec());
     press(&mut app, &[KeyCode::Char('s')]);
     assert!(
         app.status()

@@ -159,14 +159,14 @@ fn last_augmentation(app: &App) -> String {
     }
     let p = augs[i - 1];
     let step = app.timeline().crossings_within(p);
-    let text = match &app.timeline().events()[p - 1] {
+    let text = match &app.timeline().event(p - 1) {
         crate::event::Event::Loop { e, other } => format!("last: loop {e} ~ {other}"),
         _ => {
             let new = augs[..i]
                 .iter()
                 .filter(|&&q| {
                     matches!(
-                        app.timeline().events()[q - 1],
+                        app.timeline().event(q - 1),
                         crate::event::Event::NonLoop { .. }
                     )
                 })

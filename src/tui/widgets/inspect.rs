@@ -42,14 +42,14 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     }
     lines.push(Line::from(spans));
     // The hypotheses that named v, with their outcome where it is known.
-    let events = &app.timeline().events()[..app.position()];
+    let events = app.timeline().events().iter(0..app.position());
     // A test's outcome follows it before the next test starts, so an open
     // test is always the latest one named.
     let mut named: std::collections::VecDeque<String> = Default::default();
     let mut open = false;
     let mut total = 0usize;
     for e in events {
-        match e {
+        match &e {
             Event::Test { k, of, h, .. } => {
                 open = h.v as usize == v;
                 if open {

@@ -23,7 +23,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let text_width = width.saturating_sub(digits + 2).max(10);
     let mut lines = Vec::with_capacity(rows);
     for i in start..end {
-        let event = &timeline.events()[i];
+        let event = &timeline.event(i);
         let text = narrate_for(event, &before, app.run.choice.name());
         before
             .apply(event)

@@ -12,8 +12,8 @@ use ratatui::widgets::{Paragraph, Widget};
 
 /// The highlighted lines at the app's position.
 pub fn current(app: &App) -> Option<Span> {
-    let events = &app.timeline().events()[..app.position()];
-    pseudocode::current(app.run.choice.name(), events, app.observer())
+    let events = app.timeline().prefix(app.position());
+    pseudocode::current(app.run.choice.name(), &events, app.observer())
 }
 
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
