@@ -1,7 +1,7 @@
 //! Where each step lies in a run's events: step k is the position just
-//! before crossing k + 1, so with everything crossing k led to. One index,
-//! kept by the timeline as events arrive and built by `clew trace at` from a
-//! file, so that both count steps the same way.
+//! before crossing k + 1, so with everything crossing k led to. The index
+//! the timeline keeps as events arrive; `clew trace at` counts the same way
+//! as it reads a file (`tests/it/trace_stream.rs` holds the two together).
 
 use crate::event::Event;
 
@@ -14,15 +14,6 @@ pub struct Steps {
 }
 
 impl Steps {
-    /// The index of `events`.
-    pub fn of(events: &[Event]) -> Steps {
-        let mut s = Steps::default();
-        for e in events {
-            s.push(e);
-        }
-        s
-    }
-
     pub fn push(&mut self, event: &Event) {
         if event.is_crossing() {
             self.crossings.push(self.events);

@@ -269,16 +269,9 @@ impl Trace {
     }
 
     /// What [`Trace::timeline`] checks (every event against the scenario,
-    /// the summary against the events), on one running state: no copy of
-    /// the events and no checkpoints, so `verify` holds no more than the
-    /// trace and one state.
-    pub fn check_events(&self) -> Result<(), TraceError> {
-        self.check_recorded(&mut self.events.iter().cloned().map(Ok), |_| {})
-            .map(|_| ())
-    }
-
-    /// [`Trace::check_events`] of events read one at a time (this trace
-    /// giving the rest), each shown to `each` once checked; the number of
+    /// the summary against the events) of events read one at a time (this
+    /// trace giving the rest), on one running state: no events held and no
+    /// checkpoints. Each event is shown to `each` once checked; the number of
     /// events.
     pub fn check_recorded(
         &self,
