@@ -58,6 +58,13 @@ impl Events {
         Ok(())
     }
 
+    /// Whether `event` can be pushed.
+    pub fn has_room(&self, event: &Event) -> bool {
+        let coded =
+            matches!(event, Event::Go { door, .. } | Event::Rewind { door } if *door < DOOR_LIMIT);
+        coded || self.rare.len() < RARE_LIMIT
+    }
+
     /// Event `i`. Panics past the end, as indexing a slice does.
     pub fn get(&self, i: usize) -> Event {
         let code = self.codes[i];

@@ -76,9 +76,7 @@ impl Timeline {
 
     /// Appends an event (e.g. as a live run produces it), checking it.
     pub fn push(&mut self, event: Event) -> Result<(), Contradiction> {
-        self.head.apply(&event)?;
-        self.steps.push(&event);
-        if let Err(event) = self.events.push(event) {
+        if !self.events.has_room(&event) {
             return Err(Contradiction {
                 index: self.events.len() as u64,
                 crossings: self.steps.crossing_count() as u64,
@@ -86,6 +84,11 @@ impl Timeline {
                 message: "a replay holds at most 2^30 events other than crossings; bound the run with --max-crossings".into(),
             });
         }
+        self.head.apply(&event)?;
+        self.steps.push(&event);
+        self.events
+            .push(event)
+            .expect("room was checked before the event was applied");
         self.checkpoint_after(self.events.len());
         Ok(())
     }

@@ -319,6 +319,11 @@ impl Locator {
     /// Where the token of event `index` is written (the file is read again
     /// to find it: only ever for a message).
     pub fn event(&self, index: u64) -> Option<(usize, usize)> {
+        // A pipe or a FIFO cannot be read again (opening a FIFO would wait
+        // for a writer that is gone).
+        if !self.path.is_file() {
+            return None;
+        }
         super::Stream::open(&self.path).ok()?.locate_event(index)
     }
 

@@ -19,8 +19,26 @@ use std::rc::Rc;
 
 const EVENTS_OPEN: &str = "    events: [";
 const EVENTS_CLOSE: &str = "    ],";
-/// The most text read after the events (comments, the closing bracket).
+/// What clew writes after the events.
+const TAIL: &str = ")\n";
+/// The most text read after the events before the file is taken as not
+/// clew's layout.
 const MAX_TAIL: usize = 1 << 20;
+
+/// The tokens of an event line exactly as clew writes it (eight spaces, one
+/// quoted string of at most [`codec::PER_LINE`] tokens, a comma), with the
+/// byte offset of the tokens in the line; `None` for anything else, which
+/// the whole-text parser then reads.
+fn tokens_of(line: &str) -> Option<(&str, usize)> {
+    const INDENT: &str = "        \"";
+    let inner = line.strip_prefix(INDENT)?.strip_suffix("\",")?;
+    let plain = !inner.contains(['"', '\\'])
+        && inner
+            .split_ascii_whitespace()
+            .nth(codec::PER_LINE)
+            .is_none();
+    plain.then_some((inner, INDENT.len()))
+}
 
 /// A trace file being read: its head now, its events one at a time
 /// (an iterator of events, stopping at the first error).
@@ -121,7 +139,10 @@ impl Stream {
                 state: State::Lines,
             }),
             Err(e) => match file.reread() {
-                Some(Ok((trace, text))) => Ok(Stream::whole(file, trace, text, 0)),
+                Some(Ok((trace, text, disk))) => {
+                    file.disk.set(disk);
+                    Ok(Stream::whole(file, trace, text, 0))
+                }
                 Some(Err(whole)) => Err(whole),
                 None => Err(e),
             },
@@ -150,17 +171,15 @@ impl Stream {
         let Some(line) = file.read_line(MAX_TEXT, "traces")? else {
             return Err(file.truncated(file.end.0, file.end.1));
         };
-        let text = line.trim_end_matches(['\n', '\r']);
+        let text = line.strip_suffix('\n').unwrap_or(&line);
         let kind = if text == EVENTS_CLOSE {
             Line::Close
         } else {
-            let tokens = text.trim_start();
-            let indent = text.len() - tokens.len();
-            match tokens.strip_prefix('"').and_then(|r| r.strip_suffix("\",")) {
-                Some(inner) if !inner.contains(['"', '\\']) => {
+            match tokens_of(text) {
+                Some((inner, at)) => {
                     let before = self.pending.len();
                     codec::parse_line(inner, &mut self.pending).map_err(|bad| {
-                        let col = text[..indent + 1 + bad.offset].chars().count() + 1;
+                        let col = text[..at + bad.offset].chars().count() + 1;
                         let mut err = TraceError::new(
                             &file.origin,
                             Some((file.line_no, col)),
@@ -198,26 +217,15 @@ impl Stream {
             match self.next_line()? {
                 Line::Events => {}
                 Line::Close => {
-                    self.file.read_tail()?;
+                    if !self.file.read_tail()? {
+                        let at = (self.file.line_no, 1);
+                        self.read_whole_instead(at)?;
+                    }
                     self.state = State::Ended;
                 }
                 Line::Other => {
-                    let (trace, text) = match self.file.reread() {
-                        Some(read) => read?,
-                        None => {
-                            return Err(TraceError::new(
-                                &self.file.origin,
-                                Some((self.file.line_no, 1)),
-                                "not a line of event tokens as clew writes them (one quoted string a line, ending `\",`); fix it or re-record the trace",
-                            ));
-                        }
-                    };
-                    let mut events = trace.events.into_iter();
-                    for _ in 0..self.given {
-                        events.next();
-                    }
-                    self.head_text = text;
-                    self.state = State::Whole(events);
+                    let at = (self.file.line_no, 1);
+                    self.read_whole_instead(at)?;
                 }
             }
         }
@@ -230,6 +238,37 @@ impl Stream {
             path: self.file.path.clone(),
             head: self.head_text.clone(),
         }
+    }
+
+    /// Goes on from the file read whole, for a layout clew does not write
+    /// (found at `at`). The head was handed out already, so the file must
+    /// have the same head as read: fields after the events are refused.
+    fn read_whole_instead(&mut self, at: (usize, usize)) -> Result<(), TraceError> {
+        let Some(read) = self.file.reread() else {
+            return Err(TraceError::new(
+                &self.file.origin,
+                Some(at),
+                "not laid out as clew writes a trace (one quoted string of event tokens a line, eight spaces in, then `    ],` and `)`), and a pipe cannot be read twice to parse it whole; fix it or re-record the trace",
+            ));
+        };
+        let (mut trace, text, disk) = read?;
+        let events = std::mem::take(&mut trace.events);
+        if trace != self.head {
+            return Err(TraceError::new(
+                &self.file.origin,
+                Some(at),
+                "the trace has fields after its events; clew reads a trace's fields before its `events`: move them there or re-record the trace",
+            ));
+        }
+        let mut events = events.into_iter();
+        for _ in 0..self.given {
+            events.next();
+        }
+        self.pending.clear();
+        self.head_text = text;
+        self.file.disk.set(disk);
+        self.state = State::Whole(events);
+        Ok(())
     }
 
     /// Events handed out so far.
@@ -270,15 +309,16 @@ impl Stream {
         let mut left = index.checked_sub(self.given)?;
         loop {
             let line = self.file.read_line(MAX_TEXT, "traces").ok()??;
-            let text = line.trim_end_matches(['\n', '\r']);
+            let text = line.strip_suffix('\n').unwrap_or(&line);
             if text == EVENTS_CLOSE {
                 return None;
             }
-            for tok in text
-                .trim_start()
-                .trim_start_matches('"')
-                .split_ascii_whitespace()
-            {
+            let Some((inner, _)) = tokens_of(text) else {
+                // Not clew's layout: the whole-text scanner knows where.
+                let (text, _, _) = read_whole(&self.file.path, MAX_HEAD).ok()?;
+                return super::locate::locate_event(&text, index);
+            };
+            for tok in inner.split_ascii_whitespace() {
                 if left == 0 {
                     let offset = tok.as_ptr() as usize - text.as_ptr() as usize;
                     return Some((self.file.line_no, text[..offset].chars().count() + 1));
@@ -330,14 +370,22 @@ impl Text {
 
     /// The file read again whole, when it is a file that can be (not a
     /// pipe) and is small enough: for a layout clew does not write.
-    fn reread(&self) -> Option<Result<(Trace, String), TraceError>> {
-        if !self.path.is_file() {
+    /// Whether the file is one that can be read again whole: a regular
+    /// file (not a pipe) small enough.
+    fn can_reread(&self) -> bool {
+        std::fs::metadata(&self.path).is_ok_and(|m| m.is_file() && m.len() <= MAX_HEAD)
+    }
+
+    fn reread(&self) -> Option<Result<(Trace, String, u64), TraceError>> {
+        if !self.can_reread() {
             return None;
         }
-        Some(read_whole(&self.path, MAX_HEAD).and_then(|(text, _, _)| {
-            let trace = from_str(&text, &self.origin)?;
-            Ok((trace, text))
-        }))
+        Some(
+            read_whole(&self.path, MAX_HEAD).and_then(|(text, disk, _)| {
+                let trace = from_str(&text, &self.origin)?;
+                Ok((trace, text, disk))
+            }),
+        )
     }
 
     /// The next line of text, `None` at the end; the text may not pass
@@ -345,7 +393,9 @@ impl Text {
     fn read_line(&mut self, limit: u64, what: &str) -> Result<Option<String>, TraceError> {
         let mut buf = std::mem::take(&mut self.buf);
         buf.clear();
-        let room = limit.saturating_sub(self.text);
+        // No line is longer than a head may be, so one line cannot fill
+        // memory whatever the limit on the whole text.
+        let room = limit.saturating_sub(self.text).min(MAX_HEAD);
         let n = (&mut self.input)
             .take(room.saturating_add(1))
             .read_until(b'\n', &mut buf)
@@ -362,6 +412,17 @@ impl Text {
         }
         self.text += n as u64;
         self.line_no += 1;
+        if n as u64 > MAX_HEAD && self.text <= limit {
+            return Err(TraceError::new(
+                &self.origin,
+                Some((self.line_no, 1)),
+                format!(
+                    "line {} of the trace is over {}; clew writes lines of a few KiB: re-record the trace",
+                    self.line_no,
+                    crate::fsio::size(MAX_HEAD)
+                ),
+            ));
+        }
         if self.text > limit {
             return Err(TraceError::new(
                 &self.origin,
@@ -397,7 +458,9 @@ impl Text {
 
     /// After the events: the closing bracket, then nothing but blanks and
     /// comments.
-    fn read_tail(&mut self) -> Result<(), TraceError> {
+    /// Whether the tail is read and good: `false` for one clew does not
+    /// write, in a file that can be read again whole to parse it.
+    fn read_tail(&mut self) -> Result<bool, TraceError> {
         let first = self.line_no + 1;
         let mut tail = String::new();
         while let Some(line) = self.read_line(MAX_TEXT, "traces")? {
@@ -405,6 +468,20 @@ impl Text {
             if tail.len() > MAX_TAIL {
                 break;
             }
+        }
+        if tail == TAIL {
+            return Ok(true);
+        }
+        if self.can_reread() {
+            return Ok(false);
+        }
+        // A pipe: what can be told without the whole-text parser.
+        if tail.len() > MAX_TAIL {
+            return Err(TraceError::new(
+                &self.origin,
+                Some((first, 1)),
+                "text follows the end of the trace; remove it (or re-record the trace)",
+            ));
         }
         let at = |offset: usize| {
             let (l, c) = super::locate::line_col(&tail, offset);
@@ -432,7 +509,7 @@ impl Text {
                 "text follows the end of the trace; remove it (or re-record the trace)",
             ));
         }
-        Ok(())
+        Ok(true)
     }
 
     fn truncated(&self, line: usize, col: usize) -> TraceError {

@@ -155,7 +155,7 @@ fn a_layout_clew_does_not_write_reads_as_its_text_says() {
     assert_eq!(code, 2);
     assert!(
         err.starts_with(&format!(
-            "clew: /dev/stdin:{}:1: not a line of event tokens",
+            "clew: /dev/stdin:{}:1: not laid out as clew writes a trace",
             open + 3
         )),
         "{err}"
@@ -174,6 +174,35 @@ fn a_layout_clew_does_not_write_reads_as_its_text_says() {
     let path = dir.path().join("one-line.ron");
     std::fs::write(&path, &one_line).unwrap();
     assert_eq!(trace::read(&path).unwrap().trace, t);
+    // After the events, what the whole-text parser says goes: an unclosed
+    // comment, a non-breaking space (not RON's whitespace).
+    let close = lines.iter().rposition(|l| *l == "    ],").unwrap();
+    for tail in [")\n/* never closed\n", ")\u{a0}\n", ")\n// fine\n\n"] {
+        let text = lines[..=close].join("\n") + "\n" + tail;
+        let path = dir.path().join("tail.ron");
+        std::fs::write(&path, &text).unwrap();
+        let streamed = trace::read(&path)
+            .map(|f| f.trace)
+            .map_err(|e| e.to_string());
+        let whole = trace::from_str(&text, &clew::text::path(&path)).map_err(|e| e.to_string());
+        assert_eq!(streamed, whole, "{tail:?}");
+    }
+    // A field after the events cannot change what was read already: it is
+    // refused, and says where it should go.
+    let bounded = std::fs::read_to_string(golden("movable-epsilon-holes-5x5-max25.ron")).unwrap();
+    let lines: Vec<&str> = bounded.lines().collect();
+    let budget = lines
+        .iter()
+        .position(|l| l.starts_with("    max_crossings: Some"))
+        .unwrap();
+    let mut moved: Vec<&str> = lines.clone();
+    let field = moved.remove(budget);
+    let close = moved.iter().rposition(|l| *l == "    ],").unwrap();
+    moved.insert(close + 1, field);
+    let path = dir.path().join("moved.ron");
+    std::fs::write(&path, moved.join("\n") + "\n").unwrap();
+    let err = trace::read(&path).unwrap_err().to_string();
+    assert!(err.contains("fields after its events"), "{err}");
 }
 
 #[test]
