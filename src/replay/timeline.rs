@@ -85,7 +85,7 @@ impl Timeline {
             });
         }
         self.head.apply(&event)?;
-        self.steps.push(&event);
+        self.steps.push(self.events.len(), &event);
         self.events
             .push(event)
             .expect("room was checked before the event was applied");
@@ -151,17 +151,17 @@ impl Timeline {
 
     /// See [`Steps::events_through_crossing`].
     pub fn events_through_crossing(&self, k: usize) -> usize {
-        self.steps.events_through_crossing(k)
+        self.steps.events_through_crossing(&self.events, k)
     }
 
     /// See [`Steps::step_position`].
     pub fn step_position(&self, k: usize) -> usize {
-        self.steps.step_position(k)
+        self.steps.step_position(&self.events, k)
     }
 
     /// See [`Steps::crossings_within`].
     pub fn crossings_within(&self, applied: usize) -> usize {
-        self.steps.crossings_within(applied)
+        self.steps.crossings_within(&self.events, applied)
     }
 
     /// The checkpoint at or before `applied`.
