@@ -181,26 +181,25 @@ pub(super) fn hypotheses_of_degree(map: &Map, search: &mut Search, d: usize) -> 
 /// string at relative door s (relative to its entry door), so it entered by
 /// the map door (d(v0) - s) mod d(v0): the test passes iff that equals t.
 pub(super) fn test_path(map: &Map, tree: &mut Search, h: Half) -> Vec<u32> {
-    let up = tree.path_up(map, h.v as usize);
+    let from = h.v as usize;
     let mut entered = h.door as usize;
-    let mut path = Vec::with_capacity(up.len() + 1);
-    for step in up {
+    let mut path = Vec::with_capacity(tree.depth(from).map_or(0, |d| d as usize) + 1);
+    tree.up_from(map, from, |step, arrival| {
         let d = map.degree(step.v as usize);
         path.push(((step.door as usize + d - entered) % d) as u32);
-        entered = map.target(*step).expect("tree edges are explored").door as usize;
-    }
+        entered = arrival.door as usize;
+    });
     path.push(entered as u32);
     path
 }
 
 /// The degree S gives each vertex of the test path from v'_k, v0 last.
 pub(super) fn path_degrees(map: &Map, tree: &mut Search, from: usize) -> Vec<usize> {
-    let up = tree.path_up(map, from);
-    let mut degrees = vec![map.degree(from)];
-    degrees.extend(
-        up.iter()
-            .map(|h| map.degree(map.target(*h).expect("explored").v as usize)),
-    );
+    let mut degrees = Vec::with_capacity(tree.depth(from).map_or(0, |d| d as usize) + 1);
+    degrees.push(map.degree(from));
+    tree.up_from(map, from, |_, arrival| {
+        degrees.push(map.degree(arrival.v as usize))
+    });
     degrees
 }
 

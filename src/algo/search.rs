@@ -136,6 +136,23 @@ impl Search {
         (self.mark.get(v) == Some(&self.stamp)).then(|| self.dist[v])
     }
 
+    /// Each crossing from `from` up to the root of the last search, with the
+    /// half-edge it arrives by: one lookup of each edge, no list built.
+    pub fn up_from(&self, map: &Map, from: usize, mut each: impl FnMut(Half, Half)) {
+        assert!(
+            self.depth(from).is_some(),
+            "path: S does not join v{from} to v{}",
+            self.root
+        );
+        let mut v = from;
+        while v != self.root {
+            let h = Half::new(v, self.up[v] as usize);
+            let arrival = map.target(h).expect("tree edges are explored");
+            each(h, arrival);
+            v = arrival.v as usize;
+        }
+    }
+
     /// The crossings from `from` up to the root of the last search,
     /// following parents: each is (vertex, its door).
     pub fn path_up(&mut self, map: &Map, from: usize) -> &[Half] {
