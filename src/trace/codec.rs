@@ -174,11 +174,16 @@ fn expected(tok: &str) -> &'static str {
 }
 
 fn num(s: &str) -> Option<u32> {
-    // `u32::from_str` accepts a leading `+`; a token never has one.
-    if s.is_empty() || !s.bytes().all(|b| b.is_ascii_digit()) {
+    // Digits only (`u32::from_str` would take a leading `+`), in one pass:
+    // every crossing token has a number.
+    if s.is_empty() {
         return None;
     }
-    s.parse().ok()
+    s.bytes().try_fold(0u32, |n, b| {
+        let digit = b.wrapping_sub(b'0');
+        (digit <= 9).then_some(())?;
+        n.checked_mul(10)?.checked_add(u32::from(digit))
+    })
 }
 
 /// A note's text from its `%XX` form; `None` for a malformed escape, a raw

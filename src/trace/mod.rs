@@ -297,7 +297,7 @@ impl Trace {
         let costs = head.body().costs();
         if costs != self.summary.crossings || costs.total() != self.summary.total {
             return Err(TraceError::memory(format!(
-                "the summary says {} crossings ({}) but the events make {} ({}); the summary was edited: re-record the trace",
+                "the summary says {} crossings ({}) but the events make {} ({}); the summary or the events were edited: re-record the trace",
                 self.summary.total,
                 costs_text(&self.summary.crossings),
                 costs.total(),
@@ -308,7 +308,7 @@ impl Trace {
         let tested = head.activity().hypotheses_tested;
         if tested != self.summary.hypotheses {
             return Err(TraceError::memory(format!(
-                "the summary says {} hypotheses but the events test {tested}; the summary was edited: re-record the trace",
+                "the summary says {} hypotheses but the events test {tested}; the summary or the events were edited: re-record the trace",
                 self.summary.hypotheses
             ))
             .about("summary"));

@@ -25,18 +25,17 @@ const TAIL: &str = ")\n";
 /// clew's layout.
 const MAX_TAIL: usize = 1 << 20;
 
-/// The tokens of an event line exactly as clew writes it (eight spaces, one
-/// quoted string of at most [`codec::PER_LINE`] tokens, a comma), with the
+/// The tokens of an event line as clew writes it (eight spaces, one quoted
+/// string, a comma; at most [`codec::PER_LINE`] tokens, checked by the
+/// caller), with the
 /// byte offset of the tokens in the line; `None` for anything else, which
 /// the whole-text parser then reads.
 fn tokens_of(line: &str) -> Option<(&str, usize)> {
     const INDENT: &str = "        \"";
     let inner = line.strip_prefix(INDENT)?.strip_suffix("\",")?;
-    let plain = !inner.contains(['"', '\\'])
-        && inner
-            .split_ascii_whitespace()
-            .nth(codec::PER_LINE)
-            .is_none();
+    // Bytes, not chars: this runs on every line of a long trace. The token
+    // count is checked as the line is parsed.
+    let plain = !inner.bytes().any(|b| b == b'"' || b == b'\\');
     plain.then_some((inner, INDENT.len()))
 }
 
@@ -144,6 +143,18 @@ impl Stream {
                     Ok(Stream::whole(file, trace, text, 0))
                 }
                 Some(Err(whole)) => Err(whole),
+                // An error past the head's own lines is about what the head
+                // lacks: a field after the events, which only a whole
+                // reading would find.
+                None if e.at.is_some_and(|(line, _)| line > file.line_no) => Err(TraceError::new(
+                    &file.origin,
+                    Some((file.line_no, 1)),
+                    format!(
+                        "{}, or comes after the events: clew writes every field before them, and reads a pipe (or a file over {}) only in that layout; move it before `events` or re-record the trace",
+                        e.message.split(';').next().unwrap_or(&e.message),
+                        crate::fsio::size(MAX_HEAD)
+                    ),
+                )),
                 None => Err(e),
             },
         }
@@ -188,8 +199,14 @@ impl Stream {
                         err.event = Some(self.given + (self.pending.len() - before) as u64);
                         err
                     })?;
-                    self.pending[before..].reverse();
-                    Line::Events
+                    if self.pending.len() - before > codec::PER_LINE {
+                        // More tokens than clew puts on a line: not its layout.
+                        self.pending.truncate(before);
+                        Line::Other
+                    } else {
+                        self.pending[before..].reverse();
+                        Line::Events
+                    }
                 }
                 _ => Line::Other,
             }

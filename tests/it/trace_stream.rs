@@ -203,6 +203,32 @@ fn a_layout_clew_does_not_write_reads_as_its_text_says() {
     std::fs::write(&path, moved.join("\n") + "\n").unwrap();
     let err = trace::read(&path).unwrap_err().to_string();
     assert!(err.contains("fields after its events"), "{err}");
+    // A required field after the events: a file is read whole, a pipe is
+    // told where the field belongs (not that it is missing).
+    let start = lines
+        .iter()
+        .position(|l| *l == "    summary: Summary(")
+        .unwrap();
+    let end = start + lines[start..].iter().position(|l| *l == "    ),").unwrap();
+    let mut moved: Vec<&str> = lines[..start].to_vec();
+    moved.extend(&lines[end + 1..]);
+    let close = moved.iter().rposition(|l| *l == "    ],").unwrap();
+    for (i, l) in lines[start..=end].iter().enumerate() {
+        moved.insert(close + 1 + i, l);
+    }
+    let text = moved.join("\n") + "\n";
+    let path = dir.path().join("summary-last.ron");
+    std::fs::write(&path, &text).unwrap();
+    assert_eq!(
+        trace::read(&path).unwrap().trace,
+        trace::from_str(&bounded, "x").unwrap()
+    );
+    let (code, _, err) = clew(&["trace", "info", "/dev/stdin"], text.as_bytes());
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("no `summary` field, or comes after the events"),
+        "{err}"
+    );
 }
 
 #[test]
