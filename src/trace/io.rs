@@ -90,6 +90,8 @@ pub(super) fn header_and_footer(trace: &Trace, has_events: bool) -> (String, Str
 
 /// Parses trace text; `origin` names it in errors (usually the path).
 pub fn from_str(text: &str, origin: &str) -> Result<Trace, TraceError> {
+    // A byte-order mark (some editors on Windows add one) is not RON.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let fail = |at, message: String| TraceError::new(origin, at, message);
     if text.trim().is_empty() {
         return Err(fail(

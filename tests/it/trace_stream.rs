@@ -174,6 +174,10 @@ fn a_layout_clew_does_not_write_reads_as_its_text_says() {
     let path = dir.path().join("one-line.ron");
     std::fs::write(&path, &one_line).unwrap();
     assert_eq!(trace::read(&path).unwrap().trace, t);
+    // A byte-order mark, as some editors write.
+    let path = dir.path().join("bom.ron");
+    std::fs::write(&path, format!("\u{feff}{text}")).unwrap();
+    assert_eq!(trace::read(&path).unwrap().trace, t);
     // After the events, what the whole-text parser says goes: an unclosed
     // comment, a non-breaking space (not RON's whitespace).
     let close = lines.iter().rposition(|l| *l == "    ],").unwrap();
