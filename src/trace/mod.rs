@@ -9,6 +9,7 @@
 pub mod codec;
 mod info;
 mod io;
+mod lines;
 mod locate;
 mod record;
 mod stream;
