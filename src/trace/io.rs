@@ -207,21 +207,26 @@ pub fn from_str(text: &str, origin: &str) -> Result<Trace, TraceError> {
     })
 }
 
-/// What the text is, when it is plainly not a trace: the first thing after
-/// comments and `#![...]` attributes is not a `Trace(` (or an unnamed `(`).
-fn not_a_trace(text: &str) -> Option<String> {
-    let mut rest = text.trim_start_matches('\u{feff}');
+/// `rest` with its leading blanks and comments skipped.
+pub(super) fn skip_blanks(mut rest: &str) -> &str {
     loop {
         rest = rest.trim_start();
         if let Some(r) = rest.strip_prefix("//") {
             rest = r.split_once('\n').map_or("", |(_, r)| r);
         } else if let Some(r) = rest.strip_prefix("/*") {
             rest = r.split_once("*/").map_or("", |(_, r)| r);
-        } else if rest.starts_with("#![") {
-            rest = rest.split_once(']').map_or("", |(_, r)| r);
         } else {
-            break;
+            return rest;
         }
+    }
+}
+
+/// What the text is, when it is plainly not a trace: the first thing after
+/// comments and `#![...]` attributes is not a `Trace(` (or an unnamed `(`).
+fn not_a_trace(text: &str) -> Option<String> {
+    let mut rest = skip_blanks(text.trim_start_matches('\u{feff}'));
+    while rest.starts_with("#![") {
+        rest = skip_blanks(rest.split_once(']').map_or("", |(_, r)| r));
     }
     let word: String = rest
         .chars()

@@ -2,7 +2,7 @@
 //! limit (no line, and no text, can fill memory), with its line number, and
 //! the file read again whole when its layout is not clew's.
 
-use super::io::{MAX_HEAD, MAX_TEXT, from_str, read_whole};
+use super::io::{MAX_HEAD, MAX_TEXT, from_str, read_whole, skip_blanks};
 use super::{Trace, TraceError};
 use flate2::read::MultiGzDecoder;
 use std::cell::Cell;
@@ -240,19 +240,5 @@ impl Text {
             Some((line, col)),
             "the file ends before the trace does (truncated?); re-record the trace",
         )
-    }
-}
-
-/// Blanks and comments skipped.
-fn skip_blanks(mut rest: &str) -> &str {
-    loop {
-        rest = rest.trim_start();
-        if let Some(r) = rest.strip_prefix("//") {
-            rest = r.split_once('\n').map_or("", |(_, r)| r);
-        } else if let Some(r) = rest.strip_prefix("/*") {
-            rest = r.split_once("*/").map_or("", |(_, r)| r);
-        } else {
-            return rest;
-        }
     }
 }
