@@ -117,6 +117,56 @@ pub fn lines(events: &[Event]) -> Vec<String> {
     lines
 }
 
+/// The events list as written, one line at a time: the line breaks of
+/// [`lines`], each line quoted and indented as the RON serialiser writes a
+/// string of the `events` list, so that a trace written a line at a time has
+/// the bytes of [`super::to_string`].
+#[derive(Default)]
+pub struct LineWriter {
+    line: String,
+    in_line: usize,
+}
+
+impl LineWriter {
+    /// Adds `event`, first handing a finished line to `out` when one is due.
+    pub fn push(
+        &mut self,
+        event: &Event,
+        out: &mut dyn FnMut(&str) -> std::io::Result<()>,
+    ) -> std::io::Result<()> {
+        if self.in_line > 0 && (self.in_line == PER_LINE || matches!(event, Event::Explore { .. }))
+        {
+            self.finish(out)?;
+        }
+        if self.in_line > 0 {
+            self.line.push(' ');
+        }
+        write_token(&mut self.line, event);
+        self.in_line += 1;
+        Ok(())
+    }
+
+    /// Hands the line being built, if any, to `out`.
+    pub fn finish(
+        &mut self,
+        out: &mut dyn FnMut(&str) -> std::io::Result<()>,
+    ) -> std::io::Result<()> {
+        if self.in_line == 0 {
+            return Ok(());
+        }
+        let quoted = ron::to_string(&self.line).map_err(std::io::Error::other)?;
+        out(&format!("        {quoted},\n"))?;
+        self.line.clear();
+        self.in_line = 0;
+        Ok(())
+    }
+
+    /// Bytes of the line being built (not yet handed out).
+    pub fn pending(&self) -> usize {
+        self.line.len()
+    }
+}
+
 /// Why a token does not parse, and what it should look like.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct BadToken {

@@ -519,6 +519,62 @@ pub fn save_checked(
     write_atomic(path, &bytes, force)
 }
 
+/// [`save`] of `head` with `events` in place of its own, the events read one
+/// at a time: the same bytes, without the whole text or an event vector in
+/// memory (the stepper saving a replay of 10^8 crossings). `has_events`:
+/// whether `events` yields any.
+pub fn save_events(
+    path: &Path,
+    head: &Trace,
+    events: impl Iterator<Item = crate::event::Event>,
+    has_events: bool,
+    force: bool,
+) -> Result<(), TraceError> {
+    let origin = crate::text::path(path);
+    let (top, tail) = header_and_footer(head, has_events);
+    let write = |out: &mut dyn Write| -> std::io::Result<()> {
+        out.write_all(top.as_bytes())?;
+        let mut bytes = top.len() as u64;
+        let mut lines = codec::LineWriter::default();
+        let mut emit = |text: &str| {
+            bytes += text.len() as u64;
+            if bytes > MAX_TEXT {
+                return Err(std::io::Error::other(format!(
+                    "the trace text would pass the {} MiB clew reads back",
+                    MAX_TEXT >> 20
+                )));
+            }
+            out.write_all(text.as_bytes())
+        };
+        for e in events {
+            lines.push(&e, &mut emit)?;
+        }
+        lines.finish(&mut emit)?;
+        out.write_all(tail.as_bytes())
+    };
+    let gz = path.extension().is_some_and(|e| e == "gz");
+    crate::fsio::write_atomic_with(path, force, |out| {
+        if gz {
+            let mut enc = flate2::GzBuilder::new()
+                .mtime(0)
+                .operating_system(255)
+                .write(out, Compression::new(6));
+            write(&mut enc)?;
+            enc.finish().map(|_| ())
+        } else {
+            write(out)
+        }
+    })
+    .map_err(|e| {
+        let message = e
+            .message
+            .strip_prefix(&format!("{origin}: "))
+            .unwrap_or(&e.message)
+            .to_string();
+        TraceError::new(&origin, None, message)
+    })
+}
+
 /// Gzip with a fixed header (no time stamp), so equal traces are equal bytes.
 fn gzip(bytes: &[u8]) -> Vec<u8> {
     let mut enc = flate2::GzBuilder::new()

@@ -18,7 +18,7 @@ mod verify;
 pub use info::Info;
 pub use io::{
     File, Locator, MAX_HEAD, MAX_TEXT, from_str, load, load_timeline, read, save, save_checked,
-    to_string, write_atomic,
+    save_events, to_string, write_atomic,
 };
 pub use locate::{field as locate_field, locate_event};
 pub use record::Recorder;
@@ -80,10 +80,14 @@ impl Summary {
     /// `outcome`. A live run stopped by its viewer may have acted once more
     /// than the viewer took (or buffered a few events it never read): the
     /// counts come from the events, so that the trace adds up.
-    pub fn from_events(events: &[Event], outcome: &Outcome) -> Summary {
+    pub fn from_events(
+        events: impl IntoIterator<Item = impl std::borrow::Borrow<Event>>,
+        outcome: &Outcome,
+    ) -> Summary {
         let mut crossings = Costs::default();
         let mut hypotheses = 0;
         for e in events {
+            let e = e.borrow();
             if let Some(intent) = e.intent() {
                 crossings.add(intent);
             }

@@ -12,7 +12,7 @@
 //! What clew writes, clew reads back: a run whose trace text would pass
 //! [`MAX_TEXT`] is stopped there, and nothing is written.
 
-use super::codec::{PER_LINE, write_token};
+use super::codec::LineWriter;
 use super::io::{MAX_TEXT, header_and_footer};
 use super::{Summary, Trace};
 use crate::body::{Halt, Sink};
@@ -27,8 +27,7 @@ const HEADER_ROOM: u64 = 1 << 20;
 pub struct Recorder {
     scratch: PathBuf,
     out: Option<BufWriter<std::fs::File>>,
-    line: String,
-    in_line: usize,
+    lines: LineWriter,
     bytes: u64,
     events: u64,
     crossings: Costs,
@@ -51,8 +50,7 @@ impl Recorder {
         Ok(Recorder {
             scratch,
             out: Some(BufWriter::new(file)),
-            line: String::new(),
-            in_line: 0,
+            lines: LineWriter::default(),
             bytes: 0,
             events: 0,
             crossings: Costs::default(),
@@ -71,20 +69,17 @@ impl Recorder {
         self.full
     }
 
-    fn flush_line(&mut self) -> std::io::Result<()> {
-        if self.in_line == 0 {
-            return Ok(());
+    /// Writes a finished line to the scratch file.
+    fn write_line(
+        out: &mut Option<BufWriter<std::fs::File>>,
+        bytes: &mut u64,
+        text: &str,
+    ) -> std::io::Result<()> {
+        *bytes += text.len() as u64;
+        match out.as_mut() {
+            Some(out) => out.write_all(text.as_bytes()),
+            None => Ok(()),
         }
-        // As the RON serialiser writes a string of the events list.
-        let quoted = ron::to_string(&self.line).map_err(std::io::Error::other)?;
-        let text = format!("        {quoted},\n");
-        self.bytes += text.len() as u64;
-        if let Some(out) = self.out.as_mut() {
-            out.write_all(text.as_bytes())?;
-        }
-        self.line.clear();
-        self.in_line = 0;
-        Ok(())
     }
 
     /// The trace text: `head` (everything up to the events), the recorded
@@ -122,7 +117,9 @@ impl Recorder {
                 crate::text::path(path)
             )));
         }
-        self.flush_line()
+        let (out, bytes) = (&mut self.out, &mut self.bytes);
+        self.lines
+            .finish(&mut |text| Recorder::write_line(out, bytes, text))
             .and_then(|()| self.out.take().map_or(Ok(()), |mut o| o.flush()))
             .map_err(|e| fail(format!("{}: cannot record: {e}", crate::text::path(path))))?;
         if self.full {
@@ -165,20 +162,15 @@ impl Sink for Recorder {
             self.hypotheses += 1;
         }
         self.events += 1;
-        // The same line breaks as `codec::lines`.
-        if self.in_line > 0
-            && (self.in_line == PER_LINE || matches!(event, Event::Explore { .. }))
-            && let Err(e) = self.flush_line()
+        let (out, bytes) = (&mut self.out, &mut self.bytes);
+        if let Err(e) = self
+            .lines
+            .push(event, &mut |text| Recorder::write_line(out, bytes, text))
         {
             self.failed = Some(e.to_string());
             return Err(Halt::Stopped);
         }
-        if self.in_line > 0 {
-            self.line.push(' ');
-        }
-        write_token(&mut self.line, event);
-        self.in_line += 1;
-        if self.bytes + self.line.len() as u64 + HEADER_ROOM > MAX_TEXT {
+        if self.bytes + self.lines.pending() as u64 + HEADER_ROOM > MAX_TEXT {
             self.full = true;
             return Err(Halt::Stopped);
         }

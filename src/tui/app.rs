@@ -704,21 +704,28 @@ impl App {
 
     /// Saves, gzipped or not, and returns the path written.
     pub fn save_now_as(&mut self, gzip: bool) -> Result<PathBuf, String> {
-        let trace = match (&self.trace, &self.outcome) {
+        let events = self.timeline.events();
+        let all = || events.iter(0..events.len());
+        // The trace without its events: they are written from the timeline
+        // as the file is, never gathered (a replay may hold 10^8 of them).
+        let head = match (&self.trace, &self.outcome) {
             (Some(t), _) => Trace {
-                events: self.timeline.events().to_vec(),
+                events: Vec::new(),
                 ..t.clone()
             },
             (None, _) if self.running() => {
                 return Err("the run is still going; save once it has ended".into());
             }
-            (None, Some(outcome)) => Trace::from_run(
-                &self.run.scenario.spec,
-                &self.run.choice,
-                self.run.max_crossings,
-                self.timeline.events().to_vec(),
-                outcome,
-            ),
+            (None, Some(outcome)) => Trace {
+                summary: crate::trace::Summary::from_events(all(), outcome),
+                ..Trace::from_run(
+                    &self.run.scenario.spec,
+                    &self.run.choice,
+                    self.run.max_crossings,
+                    Vec::new(),
+                    outcome,
+                )
+            },
             (None, None) => return Err("this run has no outcome to record".into()),
         };
         std::fs::create_dir_all(&self.save_dir)
@@ -733,7 +740,8 @@ impl App {
             now,
             if gzip { "ron.gz" } else { "ron" },
         );
-        crate::trace::save(&path, &trace, false).map_err(|e| e.to_string())?;
+        crate::trace::save_events(&path, &head, all(), !events.is_empty(), false)
+            .map_err(|e| e.to_string())?;
         Ok(path)
     }
 }

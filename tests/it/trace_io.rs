@@ -340,3 +340,36 @@ fn a_run_recorded_to_disk_is_the_bytes_of_its_trace() {
         .collect();
     assert!(left.is_empty(), "{left:?}");
 }
+
+#[test]
+fn saving_events_one_at_a_time_gives_the_bytes_of_saving_the_trace() {
+    let dir = tempfile::tempdir().unwrap();
+    for a in ALGORITHMS {
+        let t = recorded(a.name);
+        let head = Trace {
+            events: Vec::new(),
+            ..t.clone()
+        };
+        for name in ["t.ron", "t.ron.gz"] {
+            let (whole, streamed) = (
+                dir.path().join(format!("w-{name}")),
+                dir.path().join(format!("s-{name}")),
+            );
+            trace::save(&whole, &t, true).unwrap();
+            trace::save_events(
+                &streamed,
+                &head,
+                t.events.iter().cloned(),
+                !t.events.is_empty(),
+                true,
+            )
+            .unwrap();
+            assert_eq!(
+                std::fs::read(&whole).unwrap(),
+                std::fs::read(&streamed).unwrap(),
+                "{} {name}",
+                a.name
+            );
+        }
+    }
+}
