@@ -480,15 +480,37 @@ pub fn load(path: &Path) -> Result<Trace, TraceError> {
 /// Writes the trace atomically; gzipped when the name ends in `.gz`. An
 /// existing file is kept unless `force`.
 pub fn save(path: &Path, trace: &Trace, force: bool) -> Result<(), TraceError> {
-    save_checked(path, trace, force).map_err(|e| {
-        let origin = crate::text::path(path);
-        let message = e
-            .message
-            .strip_prefix(&format!("{origin}: "))
-            .unwrap_or(&e.message)
-            .to_string();
-        TraceError::new(&origin, None, message)
-    })
+    save_checked(path, trace, force).map_err(|e| write_failed(path, e))
+}
+
+/// A failed write as a trace error naming `path` once.
+fn write_failed(path: &Path, e: crate::fsio::WriteError) -> TraceError {
+    let origin = crate::text::path(path);
+    let message = e
+        .message
+        .strip_prefix(&format!("{origin}: "))
+        .unwrap_or(&e.message)
+        .to_string();
+    TraceError::new(&origin, None, message)
+}
+
+/// Writes the text that `body` writes through `out`, gzipped when `path`
+/// ends in `.gz` (with a fixed header, so equal traces are equal bytes).
+pub(super) fn write_text(
+    path: &Path,
+    out: &mut dyn Write,
+    body: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> std::io::Result<()> {
+    if path.extension().is_some_and(|e| e == "gz") {
+        let mut enc = flate2::GzBuilder::new()
+            .mtime(0)
+            .operating_system(255)
+            .write(out, Compression::new(6));
+        body(&mut enc)?;
+        enc.finish().map(|_| ())
+    } else {
+        body(out)
+    }
 }
 
 /// [`save`], telling an unusable path (exit 2) from a failed write (exit 1).
@@ -510,13 +532,9 @@ pub fn save_checked(
             ),
         });
     }
-    let gz = path.extension().is_some_and(|e| e == "gz");
-    let bytes = if gz {
-        gzip(text.as_bytes())
-    } else {
-        text.into_bytes()
-    };
-    write_atomic(path, &bytes, force)
+    crate::fsio::write_atomic_with(path, force, |out| {
+        write_text(path, out, |out| out.write_all(text.as_bytes()))
+    })
 }
 
 /// [`save`] of `head` with `events` in place of its own, the events read one
@@ -530,7 +548,6 @@ pub fn save_events(
     has_events: bool,
     force: bool,
 ) -> Result<(), TraceError> {
-    let origin = crate::text::path(path);
     let (top, tail) = header_and_footer(head, has_events);
     let write = |out: &mut dyn Write| -> std::io::Result<()> {
         out.write_all(top.as_bytes())?;
@@ -552,35 +569,6 @@ pub fn save_events(
         lines.finish(&mut emit)?;
         out.write_all(tail.as_bytes())
     };
-    let gz = path.extension().is_some_and(|e| e == "gz");
-    crate::fsio::write_atomic_with(path, force, |out| {
-        if gz {
-            let mut enc = flate2::GzBuilder::new()
-                .mtime(0)
-                .operating_system(255)
-                .write(out, Compression::new(6));
-            write(&mut enc)?;
-            enc.finish().map(|_| ())
-        } else {
-            write(out)
-        }
-    })
-    .map_err(|e| {
-        let message = e
-            .message
-            .strip_prefix(&format!("{origin}: "))
-            .unwrap_or(&e.message)
-            .to_string();
-        TraceError::new(&origin, None, message)
-    })
-}
-
-/// Gzip with a fixed header (no time stamp), so equal traces are equal bytes.
-fn gzip(bytes: &[u8]) -> Vec<u8> {
-    let mut enc = flate2::GzBuilder::new()
-        .mtime(0)
-        .operating_system(255)
-        .write(Vec::new(), Compression::new(6));
-    enc.write_all(bytes).expect("writing to memory");
-    enc.finish().expect("writing to memory")
+    crate::fsio::write_atomic_with(path, force, |out| write_text(path, out, write))
+        .map_err(|e| write_failed(path, e))
 }

@@ -132,18 +132,8 @@ impl Recorder {
             )));
         }
         let (head, tail) = header_and_footer(trace, self.bytes > 0);
-        let gz = path.extension().is_some_and(|e| e == "gz");
         crate::fsio::write_atomic_with(path, force, |out| {
-            if gz {
-                let mut enc = flate2::GzBuilder::new()
-                    .mtime(0)
-                    .operating_system(255)
-                    .write(out, flate2::Compression::new(6));
-                self.assemble(&head, &tail, &mut enc)?;
-                enc.finish().map(|_| ())
-            } else {
-                self.assemble(&head, &tail, out)
-            }
+            super::io::write_text(path, out, |out| self.assemble(&head, &tail, out))
         })
     }
 
