@@ -19,9 +19,8 @@ const EVENTS_CLOSE: &str = "    ],";
 
 /// The tokens of an event line as clew writes it (eight spaces, one quoted
 /// string, a comma; at most [`codec::PER_LINE`] tokens, checked by the
-/// caller), with the
-/// byte offset of the tokens in the line; `None` for anything else, which
-/// the whole-text parser then reads.
+/// caller), with their byte offset in the line; `None` for anything else,
+/// which the whole-text parser then reads.
 fn tokens_of(line: &str) -> Option<(&str, usize)> {
     const INDENT: &str = "        \"";
     let inner = line.strip_prefix(INDENT)?.strip_suffix("\",")?;
@@ -76,7 +75,7 @@ impl Stream {
                 // No event lines as clew writes them: the whole file is in
                 // `head`, parsed as any trace text.
                 let trace = from_str(&head, &file.origin)?;
-                return Ok(Stream::whole(file, trace, head, 0));
+                return Ok(Stream::whole(file, trace, head));
             };
             head.push_str(&line);
             let open = line.trim_end_matches(['\n', '\r']) == EVENTS_OPEN;
@@ -101,7 +100,7 @@ impl Stream {
             Err(e) => match file.reread() {
                 Some(Ok((trace, text, disk))) => {
                     file.disk.set(disk);
-                    Ok(Stream::whole(file, trace, text, 0))
+                    Ok(Stream::whole(file, trace, text))
                 }
                 Some(Err(whole)) => Err(whole),
                 // An error past the head's own lines is about what the head
@@ -121,18 +120,15 @@ impl Stream {
         }
     }
 
-    /// Serves the events of a trace read whole, after the first `given`.
-    fn whole(file: Text, mut trace: Trace, text: String, given: u64) -> Stream {
-        let mut events = std::mem::take(&mut trace.events).into_iter();
-        for _ in 0..given {
-            events.next();
-        }
+    /// Serves the events of a trace read whole.
+    fn whole(file: Text, mut trace: Trace, text: String) -> Stream {
+        let events = std::mem::take(&mut trace.events).into_iter();
         Stream {
             head: trace,
             head_text: text,
             file,
             pending: Vec::new(),
-            given,
+            given: 0,
             state: State::Whole(events),
         }
     }
