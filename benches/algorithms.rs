@@ -129,7 +129,7 @@ fn choices() -> Vec<Choice> {
 /// where a body's setup is not negligible.
 fn raw_walk(world: &Arc<World>, crossings: u64, doors: &[u32]) -> Duration {
     let started = Instant::now();
-    let mut body = Body::new(Arc::clone(world), StringLength::Epsilon);
+    let mut body: Body = Body::new(Arc::clone(world), StringLength::Epsilon);
     for i in 0..crossings as usize {
         let door = doors[i % doors.len()] as usize % body.degree();
         body.go(door, Intent::Travel)

@@ -146,7 +146,8 @@ fn replay() {
     let world = Arc::new(world::cycle(1_000_000).expect("a cycle"));
     let choice = Choice::new("knots-door", None).expect("registered");
     let (mut run_ms, mut replay_ms, mut seek_ms) = (Vec::new(), Vec::new(), Vec::new());
-    let mut events_len = 0;
+    let mut seeks = Vec::new();
+    let (mut events_len, mut checkpoints) = (0, 0);
     for _ in 0..reps() {
         let t = Instant::now();
         let mut events: Vec<Event> = Vec::new();
@@ -158,16 +159,28 @@ fn replay() {
         let timeline = Timeline::from_events(Arc::clone(&world), choice.string(), events)
             .expect("a recorded run replays");
         replay_ms.push(ms(t.elapsed()));
+        checkpoints = timeline.checkpoint_count();
         let t = Instant::now();
         let at = timeline.step_position(timeline.crossing_count() * 9 / 10);
         let state = timeline.at(at);
         seek_ms.push(ms(t.elapsed()));
         assert_eq!(state.applied() as usize, at);
+        // Seeks to steps spread evenly over the run, each from a checkpoint.
+        for k in 1..100 {
+            let at = timeline.len() * k / 100 + k;
+            let t = Instant::now();
+            let state = timeline.at(at);
+            seeks.push(ms(t.elapsed()));
+            assert_eq!(state.applied() as usize, at.min(timeline.len()));
+        }
     }
     let (r, p, s) = (median(run_ms), median(replay_ms), median(seek_ms));
+    seeks.sort_by(f64::total_cmp);
     println!(
-        "replay: knots-door on a 10^6 cycle, {events_len} events: run recorded {r:.0} ms, replay {p:.0} ms ({:.2}× the run), seek to 90 % {s:.1} ms",
-        p / r
+        "replay: knots-door on a 10^6 cycle, {events_len} events, {checkpoints} checkpoints: run recorded {r:.0} ms, replay {p:.0} ms ({:.2}× the run), seek to 90 % {s:.1} ms; 99 seeks spread over the run: median {:.1} ms, worst {:.1} ms",
+        p / r,
+        seeks[seeks.len() / 2],
+        seeks[seeks.len() - 1],
     );
 }
 

@@ -2,6 +2,8 @@
 //! and a world, or two worlds, are the same from their start references.
 
 use crate::algo::{Door, Map};
+use crate::event::Half;
+use crate::store::Storage;
 use crate::world::World;
 
 /// Anything with ports: a world, a map, an exchange file.
@@ -33,7 +35,7 @@ impl Ports for World {
     }
 }
 
-impl Ports for Map {
+impl<S: Storage> Ports for Map<S> {
     fn n(&self) -> usize {
         Map::n(self)
     }
@@ -41,7 +43,7 @@ impl Ports for Map {
         Map::degree(self, v)
     }
     fn end(&self, v: usize, p: usize) -> Option<(usize, usize)> {
-        match self.doors_of(v)[p] {
+        match self.door(Half::new(v, p)) {
             Door::To(h) => Some((h.v as usize, h.door as usize)),
             _ => None,
         }

@@ -20,6 +20,7 @@ pub mod replay;
 pub mod ron_text;
 pub mod run;
 pub mod scenario;
+pub mod store;
 pub mod text;
 pub mod trace;
 pub mod tui;

@@ -3,6 +3,7 @@
 //! of MODEL.md §5) are [`super::search::Search`].
 
 use crate::event::Half;
+use crate::store::{Footprint, Plain, Storage, Table};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 /// Which map of the process this is. A clone is another map, so it gets
@@ -37,22 +38,22 @@ pub enum Door {
 /// S and U. Map vertex 0 is v0; door 0 of any other vertex is the door by
 /// which the robot first entered it.
 #[derive(Clone, Debug)]
-pub struct Map {
+pub struct Map<S: Storage = Plain> {
     /// Every door of S in one table, vertex after vertex: a new vertex costs
     /// no allocation of its own (the knotted runs add one per crossing).
-    doors: Vec<Door>,
+    doors: S::Table<Door>,
     /// Vertex v's doors are `doors[first[v]..first[v + 1]]`.
-    first: Vec<u32>,
+    first: S::Table<u32>,
     /// Per vertex, its first door in U (its degree when none is): every
     /// door before it is explored or taken. A hub's open doors are then
     /// found without passing its explored ones, so a crossing costs the
     /// same at any degree.
-    first_open: Vec<u32>,
+    first_open: S::Table<u32>,
     /// The vertices with a door in U, in no particular order, and each
     /// vertex's place in that list (`u32::MAX`: not in it). Candidates are
     /// listed from it, not found by scanning S.
-    with_open: Vec<u32>,
-    slot: Vec<u32>,
+    with_open: S::Table<u32>,
+    slot: S::Table<u32>,
     open: usize,
     edges: usize,
     /// With `edits`, the edition of S: it changes whenever an edge joins S,
@@ -64,28 +65,53 @@ pub struct Map {
 
 /// Two maps are equal when they hold the same doors: the order of the
 /// index `with_open` depends on the history, not on S and U.
-impl PartialEq for Map {
-    fn eq(&self, other: &Map) -> bool {
-        self.doors == other.doors && self.first == other.first
+impl<S: Storage, T: Storage> PartialEq<Map<T>> for Map<S> {
+    fn eq(&self, other: &Map<T>) -> bool {
+        self.doors.iter().eq(other.doors.iter()) && self.first.iter().eq(other.first.iter())
     }
 }
 
-impl Eq for Map {}
+impl<S: Storage> Eq for Map<S> {}
 
 impl Map {
+    /// The doors of map vertex `v`, in increasing order, as one slice: what
+    /// the searches read.
+    pub fn doors_of(&self, v: usize) -> &[Door] {
+        &self.doors[self.first[v] as usize..self.first[v + 1] as usize]
+    }
+}
+
+impl<S: Storage> Map<S> {
     /// S = {v0} with `degree` doors, all in U.
-    pub fn new(degree: usize) -> Map {
+    pub fn new(degree: usize) -> Map<S> {
+        let one = |v: u32| S::Table::<u32>::filled(v, 1);
+        let mut first = one(0);
+        first.push(degree as u32);
         Map {
-            doors: vec![Door::Open; degree],
-            first: vec![0, degree as u32],
-            first_open: vec![0],
-            with_open: if degree > 0 { vec![0] } else { Vec::new() },
-            slot: vec![if degree > 0 { 0 } else { u32::MAX }],
+            doors: Table::filled(Door::Open, degree),
+            first,
+            first_open: one(0),
+            with_open: if degree > 0 {
+                one(0)
+            } else {
+                Default::default()
+            },
+            slot: one(if degree > 0 { 0 } else { u32::MAX }),
             open: degree,
             edges: 0,
             identity: Identity::fresh(),
             edits: 0,
         }
+    }
+
+    /// What a clone copies, and what the tables have parted from their
+    /// clones ([`crate::store::Table::footprint`]).
+    pub fn footprint(&self) -> Footprint {
+        self.doors.footprint()
+            + self.first.footprint()
+            + self.first_open.footprint()
+            + self.with_open.footprint()
+            + self.slot.footprint()
     }
 
     /// Which S this is: two maps of one edition hold the same edges.
@@ -135,8 +161,8 @@ impl Map {
 
     pub fn open_doors(&self, v: usize) -> impl Iterator<Item = usize> + '_ {
         let from = self.first_open[v] as usize;
-        self.doors_of(v)[from..]
-            .iter()
+        self.doors
+            .range(self.first[v] as usize + from..self.first[v + 1] as usize)
             .enumerate()
             .filter(|(_, d)| **d == Door::Open)
             .map(move |(i, _)| from + i)
@@ -149,13 +175,14 @@ impl Map {
     /// Keeps `first_open[v]` true after door `door` of v left U.
     fn closed(&mut self, v: usize, door: usize) {
         if self.first_open[v] as usize == door {
-            let doors = &self.doors[self.first[v] as usize..self.first[v + 1] as usize];
-            let next = doors[door..]
-                .iter()
+            let degree = self.degree(v);
+            let next = self
+                .doors
+                .range(self.first[v] as usize + door..self.first[v + 1] as usize)
                 .position(|d| *d == Door::Open)
-                .map_or(doors.len(), |k| door + k);
+                .map_or(degree, |k| door + k);
             self.first_open[v] = next as u32;
-            if next == doors.len() {
+            if next == degree {
                 self.leave_open_list(v);
             }
         }
@@ -182,7 +209,7 @@ impl Map {
 
     /// The vertices with a door in U, in no particular order: what a tour of
     /// candidates starts from, without passing the rest of S.
-    pub fn vertices_with_open(&self) -> &[u32] {
+    pub fn vertices_with_open(&self) -> &S::Table<u32> {
         &self.with_open
     }
 
@@ -253,13 +280,13 @@ impl Map {
     /// where door i of vertex v leads (`None`: in U). The caller has checked
     /// that every explored door leads to an existing door that leads back
     /// (`crate::exchange::Exchange::validate`); vertex 0 is the start.
-    pub fn from_doors(doors: &[Vec<Option<Half>>]) -> Map {
-        let mut map = Map {
-            doors: Vec::new(),
-            first: vec![0],
-            first_open: Vec::new(),
-            with_open: Vec::new(),
-            slot: Vec::new(),
+    pub fn from_doors(doors: &[Vec<Option<Half>>]) -> Map<S> {
+        let mut map: Map<S> = Map {
+            doors: Default::default(),
+            first: Table::filled(0, 1),
+            first_open: Default::default(),
+            with_open: Default::default(),
+            slot: Default::default(),
             open: 0,
             edges: 0,
             identity: Identity::fresh(),
@@ -294,8 +321,9 @@ impl Map {
     }
 
     /// The doors of map vertex `v`, in increasing order.
-    pub fn doors_of(&self, v: usize) -> &[Door] {
-        &self.doors[self.first[v] as usize..self.first[v + 1] as usize]
+    pub fn doors(&self, v: usize) -> impl DoubleEndedIterator<Item = &Door> + Clone + '_ {
+        self.doors
+            .range(self.first[v] as usize..self.first[v + 1] as usize)
     }
 
     /// S as a plain rotation system for drawing (`crate::layout::map`): a
@@ -303,8 +331,7 @@ impl Map {
     pub fn rotation(&self) -> crate::layout::map::Rotation {
         (0..self.n())
             .map(|v| {
-                self.doors_of(v)
-                    .iter()
+                self.doors(v)
                     .map(|d| match d {
                         Door::To(t) => Some((t.v as usize, t.door as usize)),
                         Door::Open | Door::Taken => None,
@@ -326,6 +353,7 @@ impl Map {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::store::Shared;
     use proptest::prelude::*;
 
     proptest! {
@@ -335,7 +363,11 @@ mod tests {
         /// vertices and joins in any order.
         #[test]
         fn indexes_agree_with_a_scan(ops in prop::collection::vec(any::<(u8, u8, u8)>(), 0..60)) {
-            let mut map = Map::new(3);
+            let mut map: Map = Map::new(3);
+            // The same edits on shared storage, with a clone kept (a
+            // checkpoint's) so that its writes copy chunks.
+            let mut shared: Map<Shared> = Map::new(3);
+            let mut kept = Vec::new();
             let mut taken: Vec<Half> = Vec::new();
             for (kind, pick, degree) in ops {
                 let open: Vec<Half> = (0..map.n())
@@ -346,19 +378,24 @@ mod tests {
                     0 if !open.is_empty() => {
                         let e = open[pick as usize % open.len()];
                         map.take(e);
+                        shared.take(e);
                         taken.push(e);
                     }
                     1 if !taken.is_empty() => {
                         let e = taken.swap_remove(pick as usize % taken.len());
                         map.give_back(e);
+                        shared.give_back(e);
                     }
                     2 if !taken.is_empty() => {
                         let e = taken.swap_remove(pick as usize % taken.len());
                         map.add_vertex(e, 1 + degree as usize % 5);
+                        shared.add_vertex(e, 1 + degree as usize % 5);
+                        kept.push((map.clone(), shared.clone()));
                     }
                     3 if !taken.is_empty() && !open.is_empty() => {
                         let e = taken.swap_remove(pick as usize % taken.len());
                         map.join(e, open[degree as usize % open.len()]);
+                        shared.join(e, open[degree as usize % open.len()]);
                     }
                     _ => {}
                 }
@@ -377,6 +414,13 @@ mod tests {
                     prop_assert_eq!(doors, want);
                 }
                 prop_assert_eq!(map.u().count(), map.u_len());
+                prop_assert!(shared == map);
+                prop_assert!(shared.vertices_with_open().iter().eq(map.vertices_with_open().iter()));
+                prop_assert!(shared.u().eq(map.u()));
+            }
+            for (plain, shared) in kept {
+                prop_assert!(shared == plain);
+                prop_assert!(shared.u().eq(plain.u()));
             }
         }
     }

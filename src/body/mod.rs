@@ -12,6 +12,7 @@ pub use robot::{Halt, Listens, NullSink, Robot, Sink};
 pub use string::{Knot, Segment, StringLength, StringState};
 
 use crate::event::{Costs, Event, Intent};
+use crate::store::{Plain, Storage};
 use crate::world::World;
 use std::sync::Arc;
 
@@ -46,19 +47,19 @@ pub enum Step {
 }
 
 #[derive(Clone, Debug)]
-pub struct Body {
+pub struct Body<S: Storage = Plain> {
     world: Arc<World>,
     at: usize,
     ref_port: usize,
-    string: StringState,
+    string: StringState<S>,
     /// The one marker (a pebble): `None` while the robot carries it, else
     /// the vertex it lies at. It marks a vertex, never a door.
     marker: Option<usize>,
     costs: Costs,
 }
 
-impl Body {
-    pub fn new(world: Arc<World>, length: StringLength) -> Body {
+impl<S: Storage> Body<S> {
+    pub fn new(world: Arc<World>, length: StringLength) -> Body<S> {
         let at = world.start();
         let ref_port = world.start_port();
         let string = StringState::new(&world, length);
@@ -86,7 +87,7 @@ impl Body {
         self.ref_port
     }
 
-    pub fn string(&self) -> &StringState {
+    pub fn string(&self) -> &StringState<S> {
         &self.string
     }
 

@@ -1,6 +1,7 @@
 //! The string's physics, in ground-truth vertices and ports.
 
 use super::{Misuse, misuse};
+use crate::store::{Footprint, Plain, Storage, Table};
 use crate::world::World;
 use serde::{Deserialize, Serialize};
 
@@ -55,27 +56,27 @@ pub struct Knot {
 }
 
 #[derive(Clone, Debug)]
-pub struct StringState {
+pub struct StringState<S: Storage = Plain> {
     length: StringLength,
     /// The tied end: its vertex and, for ε, the port it points at.
     tie: Option<(usize, Option<usize>)>,
     /// The laid segments, from the tied end to the free end.
-    laid: Vec<Segment>,
+    laid: S::Table<Segment>,
     /// The robot holds the free end (or, untied, carries the whole string).
     held: bool,
     /// Segments per port, indexed by [`World::port_index`].
-    per_port: Vec<u32>,
-    knots: Vec<Knot>,
+    per_port: S::Table<u32>,
+    knots: S::Table<Knot>,
     /// The knots at each vertex as a chain in tying order: the first knot
     /// tied at v, and after each knot the next one tied at its vertex
     /// ([`NONE`] ends a chain). One table for all, not a list per vertex.
-    first_knot: Vec<u32>,
-    last_knot: Vec<u32>,
-    next_knot: Vec<u32>,
+    first_knot: S::Table<u32>,
+    last_knot: S::Table<u32>,
+    next_knot: S::Table<u32>,
 }
 
-impl StringState {
-    pub(super) fn new(world: &World, length: StringLength) -> StringState {
+impl<S: Storage> StringState<S> {
+    pub(super) fn new(world: &World, length: StringLength) -> StringState<S> {
         // Room reserved up front, so a run does not keep growing its tables:
         // a string lays at most about 2m segments in the algorithms that knot
         // it (more is fine, it only grows), and knots one vertex at a time.
@@ -87,13 +88,13 @@ impl StringState {
         StringState {
             length,
             tie: None,
-            laid: Vec::with_capacity(laid_room),
+            laid: Table::with_capacity(laid_room),
             held: true,
-            per_port: vec![0; 2 * world.m()],
-            knots: Vec::with_capacity(knot_room),
-            first_knot: Vec::with_capacity(knot_room),
-            last_knot: Vec::with_capacity(knot_room),
-            next_knot: Vec::with_capacity(knot_room),
+            per_port: Table::filled(0, 2 * world.m()),
+            knots: Table::with_capacity(knot_room),
+            first_knot: Table::with_capacity(knot_room),
+            last_knot: Table::with_capacity(knot_room),
+            next_knot: Table::with_capacity(knot_room),
         }
     }
 
@@ -110,11 +111,24 @@ impl StringState {
         self.tie
     }
 
-    pub fn laid(&self) -> &[Segment] {
+    /// What a clone copies, and what the tables have parted from their
+    /// clones ([`crate::store::Table::footprint`]).
+    pub fn footprint(&self) -> Footprint {
+        self.laid.footprint()
+            + self.per_port.footprint()
+            + self.knots.footprint()
+            + self.first_knot.footprint()
+            + self.last_knot.footprint()
+            + self.next_knot.footprint()
+    }
+
+    /// The laid segments, from the tied end to the free end.
+    pub fn laid(&self) -> &S::Table<Segment> {
         &self.laid
     }
 
-    pub fn knots(&self) -> &[Knot] {
+    /// The knots by id.
+    pub fn knots(&self) -> &S::Table<Knot> {
         &self.knots
     }
 

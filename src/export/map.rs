@@ -38,7 +38,7 @@ pub fn frame(f: &Frame, layout: &MapLayout) -> String {
         "<rect x=\"0\" y=\"0\" width=\"{WIDTH}\" height=\"{height}\" fill=\"white\"/>"
     );
     for v in 0..map.n() {
-        let doors = map.doors_of(v);
+        let doors: Vec<Door> = map.doors(v).copied().collect();
         for (i, d) in doors.iter().enumerate() {
             let (x0, y0) = at(pos[v]);
             match d {
@@ -105,8 +105,7 @@ pub fn frame(f: &Frame, layout: &MapLayout) -> String {
     }
     // What the map knows of where things are: the map vertex each stands at.
     let body = obs.body();
-    let here =
-        |world: Option<usize>| world.and_then(|w| obs.image().iter().position(|&(x, _)| x == w));
+    let here = |world: Option<usize>| world.and_then(|w| obs.map_vertex_at(w));
     let mut label = |v: usize, dx: f64, text: &str, colour: &str| {
         let (x, y) = at(pos[v]);
         let _ = writeln!(

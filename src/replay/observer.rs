@@ -8,6 +8,7 @@
 use crate::algo::Map;
 use crate::body::{Body, StringLength};
 use crate::event::{Case, Event, Half, Intent};
+use crate::store::{Chunks, Footprint, Shared, Table};
 use crate::world::World;
 use std::sync::Arc;
 
@@ -60,15 +61,15 @@ pub struct Contradiction {
 
 #[derive(Clone, Debug)]
 pub struct Observer {
-    body: Body,
-    map: Map,
+    body: Body<Shared>,
+    map: Map<Shared>,
     /// Map vertex s lies at world vertex `image[s].0`, its door 0 being port
     /// `image[s].1` there.
-    image: Vec<(usize, usize)>,
+    image: Chunks<(usize, usize)>,
     /// The inverse of `image`: the map vertex at each world vertex, if any
     /// (`u32::MAX`: none). A non-loop augmentation checks v_u against it in
     /// O(1); a scan of `image` made replay quadratic in n.
-    in_s: Vec<u32>,
+    in_s: Chunks<u32>,
     activity: Activity,
     /// Events applied so far.
     applied: u64,
@@ -102,12 +103,12 @@ impl Observer {
     pub fn new(world: Arc<World>, length: StringLength) -> Observer {
         let start = (world.start(), world.start_port());
         let map = Map::new(world.degree(world.start()));
-        let mut in_s = vec![u32::MAX; world.n()];
+        let mut in_s = Chunks::filled(u32::MAX, world.n());
         in_s[start.0] = 0;
         Observer {
             body: Body::new(world, length),
             map,
-            image: vec![start],
+            image: Chunks::filled(start, 1),
             in_s,
             activity: Activity::default(),
             applied: 0,
@@ -116,7 +117,7 @@ impl Observer {
         }
     }
 
-    pub fn body(&self) -> &Body {
+    pub fn body(&self) -> &Body<Shared> {
         &self.body
     }
 
@@ -125,12 +126,12 @@ impl Observer {
     }
 
     /// S and U as the robot knows them.
-    pub fn map(&self) -> &Map {
+    pub fn map(&self) -> &Map<Shared> {
         &self.map
     }
 
     /// The world vertex and door-0 port of each map vertex.
-    pub fn image(&self) -> &[(usize, usize)] {
+    pub fn image(&self) -> &Chunks<(usize, usize)> {
         &self.image
     }
 
@@ -169,7 +170,7 @@ impl Observer {
         let mut known = vec![false; world.n()];
         for s in 0..self.map.n() {
             known[self.image[s].0] = true;
-            for (i, d) in self.map.doors_of(s).iter().enumerate() {
+            for (i, d) in self.map.doors(s).enumerate() {
                 if matches!(d, crate::algo::Door::To(_)) {
                     let (w, p) = self.world_port(s, i);
                     explored[world.port_index(w, p)] = true;
@@ -179,13 +180,14 @@ impl Observer {
         (explored, known)
     }
 
-    /// Roughly how many words a clone copies: the timeline spaces its
-    /// checkpoints by this, so that a run whose string grows long does not
-    /// fill memory with copies of it.
-    pub fn weight(&self) -> usize {
-        let string = self.body.string();
-        let doors: usize = (0..self.map.n()).map(|v| self.map.degree(v)).sum();
-        2 * self.world().m() + string.laid().len() + string.knots().len() + doors + self.image.len()
+    /// What a clone of this state shares and what it has of its own: the
+    /// timeline spaces its checkpoints by it, so that together they stay
+    /// within a few bytes per event however long the string grows.
+    pub fn footprint(&self) -> Footprint {
+        self.body.string().footprint()
+            + self.map.footprint()
+            + self.image.footprint()
+            + self.in_s.footprint()
     }
 
     pub fn apply(&mut self, event: &Event) -> Result<(), Contradiction> {

@@ -417,8 +417,8 @@ fn other_string_here(obs: &Observer) -> bool {
     }
     let laid = string.laid();
     let before = laid.len().saturating_sub(1);
-    laid[..before]
-        .iter()
+    laid.iter()
+        .take(before)
         .any(|s| s.from().0 == here || s.to().0 == here)
 }
 

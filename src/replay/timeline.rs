@@ -6,22 +6,31 @@ use crate::event::Event;
 use crate::world::World;
 use std::sync::Arc;
 
-/// Events between checkpoints, at least: a seek re-applies at most this many
-/// (or half the state's weight, when the state is bigger).
+/// Events between checkpoints, at least.
 const EVERY: usize = 2048;
+
+/// What the checkpoints may hold beyond the state itself, in bytes per
+/// event so far. A checkpoint shares its chunks with the state it was taken
+/// from: it costs a pointer per chunk, and the chunks the state later
+/// copies to write or lets go of. The next is taken once the budget has
+/// room for its pointers. A seek then re-applies about chunks · 8 / 3
+/// events when the state changes in few places (a few thousand on the
+/// paper's lattices, 10^5 on a cycle of 10^6), and fewer than its size in
+/// bytes when it changes everywhere.
+const BYTES_PER_EVENT: u64 = 3;
 
 #[derive(Clone)]
 pub struct Timeline {
     events: Events,
     /// `(applied, state after that many events)`, by increasing `applied`,
-    /// the first at 0. Spaced by `max(EVERY, weight / 2)`: a seek then costs
-    /// about one clone of the state, and all checkpoints together stay within
-    /// a few words per event even when the laid string grows with the run.
+    /// the first at 0, spaced by [`BYTES_PER_EVENT`].
     checkpoints: Vec<(usize, Observer)>,
+    /// The bytes of pointers in the checkpoints.
+    pointers: u64,
     steps: Steps,
     /// The state after every event so far.
     head: Observer,
-    /// When the next checkpoint is due (the weight is measured only then).
+    /// When a checkpoint is next considered.
     next_checkpoint: usize,
 }
 
@@ -35,6 +44,7 @@ impl Timeline {
         Timeline {
             events: Events::default(),
             checkpoints: vec![(0, head.clone())],
+            pointers: 0,
             steps: Steps::default(),
             head,
             next_checkpoint: EVERY,
@@ -99,17 +109,21 @@ impl Timeline {
         self.events.shrink_to_fit();
     }
 
-    /// Keeps a checkpoint after `at` events when one is due.
+    /// Keeps a checkpoint after `at` events when the budget has room.
     fn checkpoint_after(&mut self, at: usize) {
-        if at >= self.next_checkpoint {
-            let weight = self.head.weight();
-            let last = self.checkpoints.last().map_or(0, |c| c.0);
-            if at - last >= weight / 2 {
-                self.checkpoints.push((at, self.head.clone()));
-                self.next_checkpoint = at + EVERY.max(weight / 2);
-            } else {
-                self.next_checkpoint = last + weight / 2;
-            }
+        if at < self.next_checkpoint {
+            return;
+        }
+        let footprint = self.head.footprint();
+        let pointers = (footprint.pieces * size_of::<usize>()) as u64;
+        let held = self.pointers + footprint.parted + pointers;
+        let budget = BYTES_PER_EVENT * at as u64;
+        if held <= budget {
+            self.checkpoints.push((at, self.head.clone()));
+            self.pointers += pointers;
+            self.next_checkpoint = at + EVERY;
+        } else {
+            self.next_checkpoint = (at + EVERY).max(held.div_ceil(BYTES_PER_EVENT) as usize);
         }
     }
 

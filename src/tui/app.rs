@@ -438,8 +438,7 @@ impl App {
         let pos = layout::layers(
             map.n(),
             |v| {
-                map.doors_of(v)
-                    .iter()
+                map.doors(v)
                     .filter_map(|d| match d {
                         crate::algo::Door::To(t) => Some(t.v as usize),
                         _ => None,

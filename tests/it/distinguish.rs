@@ -15,7 +15,7 @@ use std::sync::Arc;
 /// own simulation.
 fn body_senses(world: &World, start: Start, walk: &[usize]) -> Vec<usize> {
     let w = Arc::new(world.with_start(start.vertex, start.port).unwrap());
-    let mut body = Body::new(w, StringLength::Epsilon);
+    let mut body: Body = Body::new(w, StringLength::Epsilon);
     let mut out = vec![body.degree()];
     for &door in walk {
         if door >= body.degree() {

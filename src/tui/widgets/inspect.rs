@@ -20,7 +20,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let map = obs.map();
     let act = obs.activity();
     let mut lines = Vec::new();
-    let doors = map.doors_of(v);
+    let doors: Vec<Door> = map.doors(v).copied().collect();
     let open = doors.iter().filter(|d| !matches!(d, Door::To(_))).count();
     lines.push(Line::from(format!(
         "{} {} · {} in U",

@@ -154,7 +154,7 @@ pub fn truth(app: &App) -> Scene {
     let mut number = vec![None; world.n()];
     for s in 0..map.n() {
         number[obs.image()[s].0] = Some(s);
-        for (i, d) in map.doors_of(s).iter().enumerate() {
+        for (i, d) in map.doors(s).enumerate() {
             if !matches!(d, Door::To(_)) {
                 let (w, p) = obs.world_port(s, i);
                 open[world.port_index(w, p)] = true;
@@ -285,7 +285,7 @@ pub fn robot(app: &App) -> Scene {
     let mut edges = Vec::new();
     let mut stubs = Vec::new();
     for v in 0..n {
-        for (i, d) in map.doors_of(v).iter().enumerate() {
+        for (i, d) in map.doors(v).enumerate() {
             match d {
                 Door::To(t) if (v, i) <= (t.v as usize, t.door as usize) => edges.push(Edge {
                     a: v,
