@@ -9,9 +9,10 @@
 //!   The algorithms whose hypotheses per crossing grow with the degree
 //!   (MODEL.md §5: fixed-epsilon, fixed-epsilon+, fixed-marker) run on a
 //!   star of at most 2000 leaves and are judged per hypothesis tested.
-//! - **replay**: a knots-door run on a cycle of 10^6 vertices recorded,
-//!   then replayed through a `Timeline` (what verify and the stepper do),
-//!   and the seek to a step near the end.
+//! - **replay**: a knots-door run on a cycle of 10^6 vertices and a
+//!   fixed-epsilon run on a 30 × 30 lattice with 20 % holes recorded, then
+//!   replayed through a `Timeline` (what verify and the stepper do), the
+//!   seek to a step near the end and 99 seeks spread over the run.
 //! - **import**: a planar_code file of two vertices joined by 10^6
 //!   parallel edges.
 //!
@@ -143,23 +144,42 @@ fn degree() {
 }
 
 fn replay() {
-    let world = Arc::new(world::cycle(1_000_000).expect("a cycle"));
-    let choice = Choice::new("knots-door", None).expect("registered");
+    let cycle = Arc::new(world::cycle(1_000_000).expect("a cycle"));
+    replay_on("knots-door on a 10^6 cycle", &cycle, "knots-door");
+    let holed = clew::scenario::parse(
+        "Scenario(name: \"holes-30x30\", world: Lattice(rows: 30, cols: 30, holes: 0.2, seed: 3))",
+        "bench",
+    )
+    .expect("a scenario")
+    .spec
+    .build()
+    .expect("a world")
+    .world;
+    replay_on(
+        "fixed-epsilon on a 30 × 30 lattice, 20 % holes (seed 3)",
+        &holed,
+        "fixed-epsilon",
+    );
+}
+
+fn replay_on(name: &str, world: &Arc<World>, algorithm: &str) {
+    let choice = Choice::new(algorithm, None).expect("registered");
     let (mut run_ms, mut replay_ms, mut seek_ms) = (Vec::new(), Vec::new(), Vec::new());
     let mut seeks = Vec::new();
-    let (mut events_len, mut checkpoints) = (0, 0);
+    let (mut events_len, mut checkpoints, mut bytes) = (0, 0, 0);
     for _ in 0..reps() {
         let t = Instant::now();
         let mut events: Vec<Event> = Vec::new();
-        let out = clew::run::run(&world, &choice, None, &mut events);
+        let out = clew::run::run(world, &choice, None, &mut events);
         run_ms.push(ms(t.elapsed()));
         assert!(out.correct());
         events_len = events.len();
         let t = Instant::now();
-        let timeline = Timeline::from_events(Arc::clone(&world), choice.string(), events)
+        let timeline = Timeline::from_events(Arc::clone(world), choice.string(), events)
             .expect("a recorded run replays");
         replay_ms.push(ms(t.elapsed()));
         checkpoints = timeline.checkpoint_count();
+        bytes = timeline.checkpoint_bytes();
         let t = Instant::now();
         let at = timeline.step_position(timeline.crossing_count() * 9 / 10);
         let state = timeline.at(at);
@@ -177,7 +197,8 @@ fn replay() {
     let (r, p, s) = (median(run_ms), median(replay_ms), median(seek_ms));
     seeks.sort_by(f64::total_cmp);
     println!(
-        "replay: knots-door on a 10^6 cycle, {events_len} events, {checkpoints} checkpoints: run recorded {r:.0} ms, replay {p:.0} ms ({:.2}× the run), seek to 90 % {s:.1} ms; 99 seeks spread over the run: median {:.1} ms, worst {:.1} ms",
+        "replay: {name}, {events_len} events, {checkpoints} checkpoints holding {:.1} MB beyond the state: run recorded {r:.0} ms, replay {p:.0} ms ({:.2}× the run), seek to 90 % {s:.1} ms; 99 seeks spread over the run: median {:.1} ms, worst {:.1} ms",
+        bytes as f64 / 1e6,
         p / r,
         seeks[seeks.len() / 2],
         seeks[seeks.len() - 1],

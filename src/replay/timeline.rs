@@ -223,6 +223,12 @@ impl Timeline {
         self.checkpoints.len()
     }
 
+    /// About what the checkpoints hold beyond the head state, in bytes:
+    /// their pointers, and the chunks the head no longer shares with them.
+    pub fn checkpoint_bytes(&self) -> u64 {
+        self.pointers + self.head.footprint().parted
+    }
+
     /// The first position after `from` whose last event satisfies `pred`.
     pub fn next_where(&self, from: usize, pred: impl Fn(&Event) -> bool) -> Option<usize> {
         (from..self.events.len())
