@@ -37,7 +37,7 @@ fn maps(name: &str, algo: &str) -> Vec<Rotation> {
     let choice = Choice::new(algo, None).unwrap();
     let mut events: Vec<Event> = Vec::new();
     assert!(run(&s.world, &choice, None, &mut events).correct());
-    let mut obs = Observer::new(Arc::clone(&s.world), choice.string());
+    let mut obs: Observer = Observer::new(Arc::clone(&s.world), choice.string());
     let mut maps = vec![obs.map().rotation()];
     for e in &events {
         obs.apply(e).unwrap();

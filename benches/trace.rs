@@ -35,7 +35,7 @@ fn spec() -> Spec {
 fn stream() -> Vec<Event> {
     let world = spec().build().unwrap().world;
     let choice = Choice::new("knots-door", None).unwrap();
-    let mut obs = Observer::new(Arc::clone(&world), choice.string());
+    let mut obs: Observer<clew::store::Plain> = Observer::new(Arc::clone(&world), choice.string());
     let mut rng = ChaCha8Rng::seed_from_u64(7);
     let mut events = vec![Event::Tie { door: None }];
     obs.apply(&events[0]).unwrap();

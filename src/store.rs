@@ -8,7 +8,10 @@
 
 use std::fmt::Debug;
 use std::ops::{Index, IndexMut, Range};
-use std::sync::Arc;
+// triomphe's Arc has no weak count, so checking that a chunk is this
+// table's alone, on every write, is a plain load rather than std's
+// compare-and-swap: that check was a third of a replay's time.
+use triomphe::Arc;
 
 /// What may sit in a table: plain values.
 pub trait Item: Copy + Debug + PartialEq + Send + Sync + 'static {}

@@ -121,7 +121,7 @@ fn at(file: &Path, step: usize, event: bool) -> CliResult {
         .scenario()
         .map_err(|e| Failure::input(locator.locate(e)))?
         .world;
-    let mut state = Observer::for_choice(world, &choice);
+    let mut state: Observer<clew::store::Plain> = Observer::for_choice(world, &choice);
     let mut events: Box<dyn Iterator<Item = Result<Event, trace::TraceError>>> = if again {
         Box::new(trace::Stream::open(file).map_err(Failure::input)?)
     } else {

@@ -2,6 +2,7 @@
 
 use super::Observer;
 use crate::event::{Costs, Intent};
+use crate::store::{Storage, Table};
 use std::fmt::Write;
 
 /// `n` and the noun, singular for one: "1 vertex", "3 vertices".
@@ -29,7 +30,7 @@ fn port(p: Option<usize>) -> String {
 
 /// One line per part of the state of a run of `algorithm`, ground truth in
 /// world vertex and port numbers, the robot's knowledge in map numbers.
-pub fn describe(obs: &Observer, algorithm: &str) -> String {
+pub fn describe<S: Storage>(obs: &Observer<S>, algorithm: &str) -> String {
     let mut s = String::new();
     let body = obs.body();
     let _ = writeln!(

@@ -5,6 +5,7 @@
 
 use super::Observer;
 use crate::event::{Case, Event, Intent};
+use crate::store::Storage;
 
 /// A step is a crossing everywhere, so a rejection counts its crossings.
 fn steps(n: u32) -> &'static str {
@@ -16,7 +17,7 @@ fn steps(n: u32) -> &'static str {
 /// `movable-epsilon+`, `marker`) test places (h.door means nothing there,
 /// and the path is a move to the candidate), the others half-edges; the
 /// pebble robots look for the marker, not the string.
-pub fn narrate_for(event: &Event, before: &Observer, algorithm: &str) -> String {
+pub fn narrate_for<S: Storage>(event: &Event, before: &Observer<S>, algorithm: &str) -> String {
     let pebble = crate::algo::named(algorithm).is_some_and(|a| a.pebble);
     let oracle = if pebble { "marker" } else { "string" };
     let act = before.activity();
@@ -81,12 +82,12 @@ pub fn narrate_for(event: &Event, before: &Observer, algorithm: &str) -> String 
 /// One event in words. `before` is the observer state just before the event
 /// (it supplies the hypothesis a rejection refers to, and the number a new
 /// vertex gets).
-pub fn narrate(event: &Event, before: &Observer) -> String {
+pub fn narrate<S: Storage>(event: &Event, before: &Observer<S>) -> String {
     narrate_in(event, before, "string")
 }
 
 /// [`narrate`], the oracle searched for being called `oracle`.
-fn narrate_in(event: &Event, before: &Observer, oracle: &str) -> String {
+fn narrate_in<S: Storage>(event: &Event, before: &Observer<S>, oracle: &str) -> String {
     let act = before.activity();
     let hypothesis = || match &act.hypothesis {
         Some(h) => format!("h{} = {}", h.k, h.h),

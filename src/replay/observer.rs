@@ -8,7 +8,7 @@
 use crate::algo::Map;
 use crate::body::{Body, StringLength};
 use crate::event::{Case, Event, Half, Intent};
-use crate::store::{Chunks, Footprint, Shared, Table};
+use crate::store::{Footprint, Shared, Storage, Table};
 use crate::world::World;
 use std::sync::Arc;
 
@@ -59,17 +59,20 @@ pub struct Contradiction {
     pub message: String,
 }
 
+/// Over [`Shared`] storage by default, so that the timeline's checkpoints
+/// share what they have in common; a single pass (verify, `trace at`) runs
+/// over [`crate::store::Plain`] vectors, which are faster to write.
 #[derive(Clone, Debug)]
-pub struct Observer {
-    body: Body<Shared>,
-    map: Map<Shared>,
+pub struct Observer<S: Storage = Shared> {
+    body: Body<S>,
+    map: Map<S>,
     /// Map vertex s lies at world vertex `image[s].0`, its door 0 being port
     /// `image[s].1` there.
-    image: Chunks<(usize, usize)>,
+    image: S::Table<(usize, usize)>,
     /// The inverse of `image`: the map vertex at each world vertex, if any
     /// (`u32::MAX`: none). A non-loop augmentation checks v_u against it in
     /// O(1); a scan of `image` made replay quadratic in n.
-    in_s: Chunks<u32>,
+    in_s: S::Table<u32>,
     activity: Activity,
     /// Events applied so far.
     applied: u64,
@@ -80,18 +83,18 @@ pub struct Observer {
     advisory: bool,
 }
 
-impl Observer {
+impl<S: Storage> Observer<S> {
     /// This observer, with narration advisory: a narration event that the
     /// map or the world contradicts is counted in `Activity::ignored` and
     /// changes nothing; a physical event is checked as ever.
-    pub fn advisory(mut self) -> Observer {
+    pub fn advisory(mut self) -> Observer<S> {
         self.advisory = true;
         self
     }
 
     /// The state at the start of a run of `choice`: a robot program's
     /// narration is advisory, a built-in's is checked.
-    pub fn for_choice(world: Arc<World>, choice: &crate::algo::Choice) -> Observer {
+    pub fn for_choice(world: Arc<World>, choice: &crate::algo::Choice) -> Observer<S> {
         let state = Observer::new(world, choice.string());
         if choice.is_robot() {
             state.advisory()
@@ -100,15 +103,15 @@ impl Observer {
         }
     }
 
-    pub fn new(world: Arc<World>, length: StringLength) -> Observer {
+    pub fn new(world: Arc<World>, length: StringLength) -> Observer<S> {
         let start = (world.start(), world.start_port());
         let map = Map::new(world.degree(world.start()));
-        let mut in_s = Chunks::filled(u32::MAX, world.n());
+        let mut in_s = S::Table::filled(u32::MAX, world.n());
         in_s[start.0] = 0;
         Observer {
             body: Body::new(world, length),
             map,
-            image: Chunks::filled(start, 1),
+            image: S::Table::filled(start, 1),
             in_s,
             activity: Activity::default(),
             applied: 0,
@@ -117,7 +120,7 @@ impl Observer {
         }
     }
 
-    pub fn body(&self) -> &Body<Shared> {
+    pub fn body(&self) -> &Body<S> {
         &self.body
     }
 
@@ -126,12 +129,12 @@ impl Observer {
     }
 
     /// S and U as the robot knows them.
-    pub fn map(&self) -> &Map<Shared> {
+    pub fn map(&self) -> &Map<S> {
         &self.map
     }
 
     /// The world vertex and door-0 port of each map vertex.
-    pub fn image(&self) -> &Chunks<(usize, usize)> {
+    pub fn image(&self) -> &S::Table<(usize, usize)> {
         &self.image
     }
 

@@ -285,7 +285,8 @@ impl Trace {
     ) -> Result<u64, TraceError> {
         let choice = self.choice()?;
         let scenario = self.scenario()?;
-        let mut state = crate::replay::Observer::for_choice(scenario.world, &choice);
+        let mut state: crate::replay::Observer<crate::store::Plain> =
+            crate::replay::Observer::for_choice(scenario.world, &choice);
         let mut count = 0;
         for e in events {
             let e = e?;
@@ -298,7 +299,10 @@ impl Trace {
     }
 
     /// The summary against the state after every event.
-    fn check_summary(&self, head: &crate::replay::Observer) -> Result<(), TraceError> {
+    fn check_summary<S: crate::store::Storage>(
+        &self,
+        head: &crate::replay::Observer<S>,
+    ) -> Result<(), TraceError> {
         let costs = head.body().costs();
         if costs != self.summary.crossings || costs.total() != self.summary.total {
             return Err(TraceError::memory(format!(

@@ -48,7 +48,7 @@ struct Compare<'a> {
 
 /// What is learnt of the recorded events by reading them.
 struct Read {
-    state: crate::replay::Observer,
+    state: crate::replay::Observer<crate::store::Plain>,
     /// The first recorded event the scenario does not allow.
     contradiction: Option<crate::replay::Contradiction>,
     crossings: crate::event::Costs,

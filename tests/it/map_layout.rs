@@ -36,7 +36,7 @@ fn maps(s: &Scenario, algo: &str) -> Vec<Rotation> {
     let mut events: Vec<Event> = Vec::new();
     let out = run(&s.world, &choice, None, &mut events);
     assert!(out.correct(), "{algo} on {}", s.spec.name);
-    let mut obs = Observer::new(Arc::clone(&s.world), choice.string());
+    let mut obs: Observer = Observer::new(Arc::clone(&s.world), choice.string());
     let mut maps = vec![obs.map().rotation()];
     for e in &events {
         obs.apply(e).unwrap();

@@ -25,7 +25,8 @@ fn timeline_rebuilds_knots_door_on_a_lattice() {
     for k in [0, 1, 7, t.len() / 2, t.len() - 1, t.len()] {
         let s = t.at(k);
         assert_eq!(s.applied(), k as u64);
-        let mut fresh = clew::replay::Observer::new(Arc::clone(&w), choice.string());
+        let mut fresh: clew::replay::Observer<clew::store::Plain> =
+            clew::replay::Observer::new(Arc::clone(&w), choice.string());
         for e in &events[..k] {
             fresh.apply(e).unwrap();
         }

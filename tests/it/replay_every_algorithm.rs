@@ -199,7 +199,8 @@ fn a_rejection_comes_after_as_many_validate_steps_as_it_says() {
         for choice in choices() {
             let mut events: Vec<Event> = Vec::new();
             run(&w, &choice, None, &mut events);
-            let mut obs = Observer::new(Arc::clone(&w), choice.string());
+            let mut obs: Observer<clew::store::Plain> =
+                Observer::new(Arc::clone(&w), choice.string());
             for e in &events {
                 obs.apply(e).unwrap();
                 if let Event::Reject { after, .. } = e {
