@@ -190,11 +190,9 @@ fn explore_from<A: Into<Arrival>>(
 ) -> Result<Explored, Halt> {
     let mut search = Search::new();
     let (mut deferred, mut thorough) = (Vec::new(), 0u8);
-    loop {
+    // U empty ends the run before a last search of all S finds nothing.
+    while !map.u_is_empty() {
         let Some(e) = search.closest_open_but(&map, pose.at, &deferred) else {
-            if map.u_is_empty() {
-                break;
-            }
             if thorough >= deepest {
                 return Ok(Explored::Stuck { map, pose });
             }

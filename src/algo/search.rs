@@ -14,18 +14,25 @@ use crate::event::{Half, Intent};
 
 #[derive(Debug, Default)]
 pub struct Search {
-    /// `mark[v] == stamp`: v was discovered by the current search.
-    mark: Vec<u32>,
+    /// What the current search knows of each map vertex, in one record so
+    /// that a discovery touches one place.
+    seen: Vec<Seen>,
     stamp: u32,
-    /// Distance from the root, for discovered vertices.
-    dist: Vec<u32>,
-    /// The door of v that leads to its parent, for discovered vertices.
-    up: Vec<u32>,
     queue: Vec<u32>,
     path: Vec<Half>,
     root: usize,
     /// The edition of S the last search read (`Map::edition`).
     edition: (u64, u64),
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct Seen {
+    /// `mark == stamp`: discovered by the current search.
+    mark: u32,
+    /// Distance from the root, for discovered vertices.
+    dist: u32,
+    /// The door that leads to the parent, for discovered vertices.
+    up: u32,
 }
 
 impl Search {
@@ -38,31 +45,35 @@ impl Search {
     /// answer ends the search there.
     fn grow(&mut self, map: &Map, root: usize, mut stop: impl FnMut(usize, u32) -> bool) {
         let n = map.n();
-        if self.mark.len() < n {
-            self.mark.resize(n, 0);
-            self.dist.resize(n, 0);
-            self.up.resize(n, 0);
+        if self.seen.len() < n {
+            self.seen.resize(n, Seen::default());
         }
         self.fresh_stamp();
+        let stamp = self.stamp;
         self.root = root;
         self.edition = map.edition();
         self.queue.clear();
         self.queue.push(root as u32);
-        self.mark[root] = self.stamp;
-        self.dist[root] = 0;
+        self.seen[root] = Seen {
+            mark: stamp,
+            dist: 0,
+            up: 0,
+        };
         let mut next = 0;
-        while next < self.queue.len() {
-            let v = self.queue[next] as usize;
+        while let Some(&v) = self.queue.get(next) {
             next += 1;
-            for door in map.doors_of(v) {
+            let dist = self.seen[v as usize].dist + 1;
+            for door in map.doors_of(v as usize) {
                 if let Door::To(t) = *door {
-                    let w = t.v as usize;
-                    if self.mark[w] != self.stamp {
-                        self.mark[w] = self.stamp;
-                        self.dist[w] = self.dist[v] + 1;
-                        self.up[w] = t.door;
+                    let seen = &mut self.seen[t.v as usize];
+                    if seen.mark != stamp {
+                        *seen = Seen {
+                            mark: stamp,
+                            dist,
+                            up: t.door,
+                        };
                         self.queue.push(t.v);
-                        if stop(w, self.dist[w]) {
+                        if stop(t.v as usize, dist) {
                             return;
                         }
                     }
@@ -75,7 +86,7 @@ impl Search {
     fn fresh_stamp(&mut self) {
         self.stamp = self.stamp.wrapping_add(1);
         if self.stamp == 0 {
-            self.mark.fill(0);
+            self.seen.fill(Seen::default());
             self.stamp = 1;
         }
     }
@@ -133,7 +144,10 @@ impl Search {
 
     /// The depth of `v` in the last search, if it reached v.
     pub fn depth(&self, v: usize) -> Option<u32> {
-        (self.mark.get(v) == Some(&self.stamp)).then(|| self.dist[v])
+        self.seen
+            .get(v)
+            .filter(|s| s.mark == self.stamp)
+            .map(|s| s.dist)
     }
 
     /// Each crossing from `from` up to the root of the last search, with the
@@ -146,7 +160,7 @@ impl Search {
         );
         let mut v = from;
         while v != self.root {
-            let h = Half::new(v, self.up[v] as usize);
+            let h = Half::new(v, self.seen[v].up as usize);
             let arrival = map.target(h).expect("tree edges are explored");
             each(h, arrival);
             v = arrival.v as usize;
@@ -164,7 +178,7 @@ impl Search {
         self.path.clear();
         let mut v = from;
         while v != self.root {
-            let h = Half::new(v, self.up[v] as usize);
+            let h = Half::new(v, self.seen[v].up as usize);
             self.path.push(h);
             v = map.target(h).expect("tree edges are explored").v as usize;
         }

@@ -220,10 +220,13 @@ impl Dfs {
         }
         robot.drop_end()?;
         self.back_to_x(robot, e)?;
-        while let Some(y) = self
-            .search
-            .nearest(&self.map, self.pose.at, |v| self.candidates.is_left(v))
-        {
+        // `of` candidates, so no last search of all S to learn that none
+        // is left.
+        for _ in 0..of {
+            let y = self
+                .search
+                .nearest(&self.map, self.pose.at, |v| self.candidates.is_left(v))
+                .expect("a candidate is left");
             self.candidates.visited(y);
             robot.note(Event::Visit { v: y as u32 })?;
             self.search
