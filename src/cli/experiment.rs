@@ -335,7 +335,7 @@ pub fn run(args: ExperimentArgs) -> CliResult {
     if let Some(shard) = shard {
         return run_shard(&args, &cfg, shard, &which);
     }
-    execute(&args, &cfg, &which)
+    execute(&args, &cfg, &which, None)
 }
 
 /// The name a series set goes by in shard files.
@@ -401,6 +401,14 @@ fn merge(args: &ExperimentArgs) -> CliResult {
             })
             .collect();
         names.sort();
+        if names.is_empty() {
+            // Named on purpose, so most likely a slip (a glob that caught
+            // another directory, a shard not finished): say so, not skip it.
+            return Err(Failure::input(format!(
+                "{}: no shard files here (SERIES.shard-I-of-N.csv, written by `--shard I/N --out DIR`): name only the directories the shards wrote",
+                clew::text::path(dir)
+            )));
+        }
         for p in names {
             let bytes = clew::fsio::read_limited(&p, 1 << 30).map_err(Failure::input)?;
             let text = String::from_utf8(bytes)
@@ -409,7 +417,7 @@ fn merge(args: &ExperimentArgs) -> CliResult {
         }
     }
     let (which, cfg) = experiment::merge_shards(&files).map_err(Failure::input)?;
-    execute(args, &cfg, &which)
+    execute(args, &cfg, &which, Some(files.len()))
 }
 
 fn pool(jobs: Option<usize>) -> Result<rayon::ThreadPool, Failure> {
@@ -424,8 +432,14 @@ fn pool(jobs: Option<usize>) -> Result<rayon::ThreadPool, Failure> {
         .map_err(Failure::failed)
 }
 
-/// Runs (or, merged, re-reads) the series and writes their files.
-fn execute(args: &ExperimentArgs, cfg: &Config, which: &[Which]) -> CliResult {
+/// Runs (or, merged from `merged` shard files, re-reads) the series and
+/// writes their files.
+fn execute(
+    args: &ExperimentArgs,
+    cfg: &Config,
+    which: &[Which],
+    merged: Option<usize>,
+) -> CliResult {
     let cfg = cfg.clone();
     // Usage first: a bad --jobs must not leave an empty --out behind.
     let pool = pool(args.jobs)?;
@@ -451,14 +465,17 @@ fn execute(args: &ExperimentArgs, cfg: &Config, which: &[Which]) -> CliResult {
             }
         })?;
         let runs = r.rows.len();
+        let what = match (runs, merged) {
+            (0, _) => "table".to_string(),
+            (_, Some(shards)) => format!(
+                "{runs} runs merged from {shards} shard file{}",
+                if shards == 1 { "" } else { "s" }
+            ),
+            _ => format!("{runs} runs"),
+        };
         eprintln!(
-            "{}: {} in {:.2} s with {jobs} thread{}",
+            "{}: {what} in {:.2} s with {jobs} thread{}",
             r.which.name(),
-            if runs > 0 {
-                format!("{runs} runs")
-            } else {
-                "table".to_string()
-            },
             last.elapsed().as_secs_f64(),
             if jobs == 1 { "" } else { "s" },
         );

@@ -68,6 +68,10 @@ fn merged_shards_are_the_unsharded_bytes() {
         args.extend(["--out", "merged"]);
         let (code, err) = clew(d, &args);
         assert_eq!(code, 0, "{err}");
+        assert!(
+            err.contains(&format!("merged from {n} shard files")),
+            "{series}: a merge says it merged, not ran: {err}"
+        );
         assert_eq!(
             files(&d.join("merged")),
             files(&d.join("whole")),
@@ -158,7 +162,8 @@ fn incomplete_or_mixed_slices_are_refused_with_exit_2() {
         .0,
         0
     );
-    let cases: [(&[&str], &str); 5] = [
+    std::fs::create_dir(d.join("empty")).unwrap();
+    let cases: [(&[&str], &str); 6] = [
         (
             &["experiment", "merge", "p1"],
             "shard 2/2 missing: run `clew experiment fig4a --shard 2/2`",
@@ -172,6 +177,10 @@ fn incomplete_or_mixed_slices_are_refused_with_exit_2() {
             "are both shard 1/2",
         ),
         (&["experiment", "merge"], "needs the directories"),
+        (
+            &["experiment", "merge", "p1", "p2", "empty"],
+            "empty: no shard files here",
+        ),
         (&["experiment", "fig4a", "--shard", "0/2"], "give I/N"),
     ];
     for (args, want) in cases {
