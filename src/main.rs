@@ -37,8 +37,15 @@ fn main() -> ExitCode {
         .collect();
     let cli = match cli::Cli::try_parse() {
         Ok(cli) => cli,
-        // Help and --version exit 0 here too; usage errors exit 2.
-        Err(e) => cli::suggest::with_suggestion(e, &args).exit(),
+        Err(e) => {
+            let e = cli::suggest::with_suggestion(e, &args);
+            if !cli::suggest::is_error(&e) {
+                // Help and --version exit 0; help for a bare group, 2.
+                e.exit();
+            }
+            eprintln!("clew: {}", cli::suggest::one_line(&e));
+            return ExitCode::from(2);
+        }
     };
     let result = cli::main(cli);
     cli::out::flush();

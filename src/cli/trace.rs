@@ -21,11 +21,20 @@ pub enum TraceCmd {
         file: PathBuf,
         /// The step: crossings made (the stepper's "step k"), or with
         /// --event the number of events applied.
+        #[arg(value_parser = parse_step, allow_negative_numbers = true)]
         step: usize,
         /// Count STEP in events (the event index) instead of crossings.
         #[arg(long)]
         event: bool,
     },
+}
+
+/// A step as a count, with what to give instead of a bad one (clap's own
+/// words, "invalid digit found in string", say neither).
+fn parse_step(text: &str) -> Result<usize, String> {
+    text.parse().map_err(|_| {
+        format!("a step counts crossings (or with --event, events): give a whole number from 0, such as 57")
+    })
 }
 
 pub fn run(cmd: TraceCmd) -> CliResult {

@@ -80,3 +80,33 @@ fn a_misspelt_command_gets_a_suggestion() {
     assert_eq!(code, 2);
     assert!(err.contains("'check'"), "{err}");
 }
+
+#[test]
+fn usage_errors_are_one_line_and_help_is_not_an_error() {
+    let cases: [(&[&str], &str); 5] = [
+        (&["rnu"], "a similar subcommand exists: 'run'"),
+        (
+            &["trace", "at", "x.ron", "ten"],
+            "give a whole number from 0",
+        ),
+        (
+            &["trace", "at", "x.ron", "-1"],
+            "give a whole number from 0",
+        ),
+        (&["run", "--bogus"], "usage: clew run"),
+        (&["run", "--algo"], "a value is required for '--algo"),
+    ];
+    for (args, want) in cases {
+        let (code, out, err) = clew(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty(), "{args:?}: {out}");
+        assert!(
+            err.starts_with("clew: ") && err.contains(want),
+            "{args:?}: {err}"
+        );
+        assert_eq!(err.lines().count(), 1, "{args:?}: one line: {err}");
+    }
+    let (code, out, _) = clew(&["trace", "at", "--help"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("Usage: clew trace at"), "{out}");
+}
