@@ -33,7 +33,8 @@ pub enum TraceCmd {
 /// words, "invalid digit found in string", say neither).
 fn parse_step(text: &str) -> Result<usize, String> {
     text.parse().map_err(|_| {
-        format!("a step counts crossings (or with --event, events): give a whole number from 0, such as 57")
+        "a step counts crossings (or with --event, events): give a whole number from 0, such as 57"
+            .to_string()
     })
 }
 
