@@ -439,11 +439,7 @@ pub(super) fn read_whole(path: &Path, limit: u64) -> Result<(String, u64, bool),
         MultiGzDecoder::new(bytes.as_slice())
             .take(limit + 1)
             .read_to_end(&mut out)
-            .map_err(|e| {
-                fail(format!(
-                    "the gzip data is damaged or truncated ({e}); re-record the trace"
-                ))
-            })?;
+            .map_err(|e| fail(super::lines::gzip_fault(path, &e)))?;
         out
     } else {
         bytes

@@ -123,7 +123,7 @@ impl Text {
             .read_until(b'\n', &mut buf)
             .map_err(|e| {
                 let message = if self.gzipped {
-                    format!("the gzip data is damaged or truncated ({e}); re-record the trace")
+                    gzip_fault(&self.path, &e)
                 } else {
                     format!("cannot read the file: {e}")
                 };
@@ -240,5 +240,48 @@ impl Text {
             Some((line, col)),
             "the file ends before the trace does (truncated?); re-record the trace",
         )
+    }
+}
+
+/// What is wrong with a gzipped file whose decoding failed with `e`: bytes
+/// after its last whole gzip member (which `gzip -d` ignores with a
+/// warning, so the trace is intact and only they need removing), or damage.
+/// A pipe cannot be read again, so it gets the second answer.
+pub(super) fn gzip_fault(path: &Path, e: &std::io::Error) -> String {
+    let damaged = format!("the gzip data is damaged or truncated ({e}); re-record the trace");
+    let Some(end) = std::fs::metadata(path)
+        .ok()
+        .filter(|m| m.is_file())
+        .and_then(|_| gzip_members_end(path))
+    else {
+        return damaged;
+    };
+    let len = std::fs::metadata(path).map_or(end, |m| m.len());
+    if end == 0 || end >= len {
+        return damaged;
+    }
+    format!(
+        "{} bytes follow the gzip data, which ends at byte {end}: remove them (`head -c {end}` keeps the trace)",
+        len - end
+    )
+}
+
+/// Where the file's run of whole gzip members ends, if its first member is
+/// whole; `None` when a member is damaged.
+fn gzip_members_end(path: &Path) -> Option<u64> {
+    use std::io::{Seek, SeekFrom};
+    let mut input = BufReader::new(std::fs::File::open(path).ok()?);
+    let mut end = 0;
+    loop {
+        let mut magic = Vec::new();
+        input.seek(SeekFrom::Start(end)).ok()?;
+        (&mut input).take(2).read_to_end(&mut magic).ok()?;
+        if magic != [0x1f, 0x8b] {
+            return Some(end);
+        }
+        input.seek(SeekFrom::Start(end)).ok()?;
+        let mut member = flate2::bufread::GzDecoder::new(&mut input);
+        std::io::copy(&mut member, &mut std::io::sink()).ok()?;
+        end = input.stream_position().ok()?;
     }
 }

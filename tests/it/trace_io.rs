@@ -136,6 +136,10 @@ fn bad_files_get_one_line_errors_with_a_location() {
             "gzip data is damaged or truncated",
         ),
         (
+            [gz(text.as_bytes()), b"JUNK\n".to_vec()].concat(),
+            "5 bytes follow the gzip data, which ends at byte",
+        ),
+        (
             text.replacen("\"tie", "\"tie:x", 1).into_bytes(),
             "is not an event token; expected `tie` or `tie:DOOR`",
         ),
