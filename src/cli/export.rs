@@ -89,10 +89,11 @@ pub fn run(args: ExportArgs) -> CliResult {
             &title,
             &args,
         )?;
-        println!(
-            "wrote {} SVG frames to {} in {:.0?}",
+        // Confirmed on stderr, as every file clew writes.
+        eprintln!(
+            "clew: wrote {} SVG frames to {} in {:.0?}",
             frames.len(),
-            dir.display(),
+            clew::text::path(dir),
             started.elapsed()
         );
     }
@@ -113,9 +114,9 @@ pub fn run(args: ExportArgs) -> CliResult {
         let mut app = App::replay(run, timeline, trace);
         let text = clew::tui::cast::cast(&mut app, &positions, args.width, args.height, &title);
         clew::fsio::write_atomic(path, text.as_bytes(), args.force).map_err(Failure::write)?;
-        println!(
-            "wrote {} ({} frames, {}×{}) in {:.0?}; play it with `asciinema play {}`",
-            path.display(),
+        eprintln!(
+            "clew: wrote {} ({} frames, {}×{}) in {:.0?}; play it with `asciinema play {}`",
+            clew::text::path(path),
             positions.len(),
             args.width,
             args.height,

@@ -446,8 +446,8 @@ fn import(file: &Path, dir: &Path, name: Option<String>, force: bool) -> CliResu
         p.file_name()
             .map_or(String::new(), |n| n.to_string_lossy().into())
     };
-    println!(
-        "{origin}: wrote {} to {} ({}{})",
+    eprintln!(
+        "clew: {origin}: wrote {} to {} ({}{})",
         clew::replay::count(files.len() as u64, "scenario", "scenarios"),
         clew::text::path(dir),
         name(first),

@@ -191,12 +191,13 @@ fn pipes_and_dev_stdin_stay_usable_and_directories_are_refused() {
         .arg(dir.path().join("g"))
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
         .spawn()
         .unwrap();
     child.stdin.take().unwrap().write_all(&pc).unwrap();
     let out = child.wait_with_output().unwrap();
     assert_eq!(out.status.code(), Some(0));
-    assert!(String::from_utf8_lossy(&out.stdout).contains("wrote"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("clew: /dev/stdin: wrote"));
 
     for args in [
         vec!["scenario", "check", "/tmp"],
@@ -734,7 +735,8 @@ fn import_names_are_one_plain_component() {
         out_dir.to_str().unwrap(),
     ]);
     assert_eq!(out.code, Some(0), "{}", out.stderr);
-    assert!(out.stdout.contains("wrote 2 scenarios"), "{}", out.stdout);
+    assert!(out.stderr.contains("wrote 2 scenarios"), "{}", out.stderr);
+    assert!(out.stdout.is_empty(), "{}", out.stdout);
     assert!(out_dir.join("g-0001.ron").is_file());
 }
 
@@ -758,9 +760,9 @@ fn import_of_many_graphs_is_fast_and_says_how_many() {
     let took = started.elapsed();
     assert_eq!(out.code, Some(0), "{}", out.stderr);
     assert!(
-        out.stdout.contains("wrote 100000 scenarios"),
+        out.stderr.contains("wrote 100000 scenarios"),
         "{}",
-        out.stdout
+        out.stderr
     );
     assert_eq!(
         std::fs::read_dir(dir.path().join("many")).unwrap().count(),
