@@ -244,9 +244,12 @@ fn robot_check_passes_the_dfs_robot_and_fails_a_wrong_one() {
 
 #[test]
 fn the_rust_example_robot_equals_knots_door() {
+    // In the test profile, whose build of clew and its dependencies this
+    // test binary already needed: the dev profile rebuilt them all, 4.6 of
+    // CI's 21 minutes.
     let built = Command::new(env!("CARGO"))
         .current_dir(root())
-        .args(["build", "--example", "rust_robot"])
+        .args(["build", "--example", "rust_robot", "--profile", "test"])
         .status()
         .unwrap();
     assert!(built.success());
