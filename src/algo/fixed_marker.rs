@@ -33,10 +33,13 @@
 //!   there, so every other run is unchanged); if every edge is deferred in
 //!   that pass too, the run stops with `Halt::Cannot`.
 //!   Measured probes go at most three crossings past S, so this is no proof
-//!   that it finishes wherever some walk could tell. On clew's random,
-//!   enumerated and planar test worlds it gives up only where `clew
-//!   mappable --oracle fixed-marker` finds a twin, so that no robot could
-//!   finish (docs/results.md, "What each oracle can map").
+//!   that it finishes wherever some walk could tell. On clew's enumerated
+//!   and planar test worlds it gives up only where `clew mappable --oracle
+//!   fixed-marker` finds a twin, so that no robot could finish
+//!   (docs/results.md, "What each oracle can map"). Random worlds found one
+//!   exception, two rooms joined by eight corridors, where probes to six
+//!   crossings would have been needed
+//!   (`proptest_maps::fixed_marker_stops_on_a_world_with_no_twin`).
 //!
 //! All rejected: v_u is new. Probes and the ways of a thorough question
 //! are `validate`, like the test path; the way back from a deferred e is

@@ -31,12 +31,13 @@ proptest! {
                 prop_assert!(has_parallel_doors(&w), "{} gave up on a simple graph: {:?}", choice.label(), w);
                 continue;
             }
-            // `fixed-marker` gives up, in clew's tests, only where the start
-            // looks the same from two of its doors to every walk (its module
-            // doc); never with a wrong map.
+            // `fixed-marker` may give up, never with a wrong map. Most of its
+            // stops are where the start looks the same from two of its doors
+            // to every walk; not all: its probes go at most three crossings
+            // past S (module doc), and `fixed_marker_stops_on_a_world_with_no_twin`
+            // holds a random world where that is too short.
             if choice.name() == "fixed-marker" && matches!(out.halt, Some(Halt::Cannot(_))) {
                 prop_assert!(out.map.is_none() && !out.correct());
-                prop_assert!(start_doors_alike(&w).unwrap() > 1, "fixed-marker gave up on {:?}", w);
                 continue;
             }
             prop_assert!(out.halt.is_none(), "{}: {:?} on {:?}", choice.label(), out.halt, w);
@@ -96,4 +97,53 @@ fn the_generator_covers_loops_parallels_and_single_vertices() {
         loops > 20 && parallels > 20 && singles > 5 && off_zero > 50,
         "loops {loops}, parallels {parallels}, singles {singles}, start_port != 0 {off_zero}"
     );
+}
+
+/// Found by the random worlds above in CI (2026-12-22): two rooms, of 10 and
+/// 6 doors, joined by six corridors, with a self-loop at the first twice.
+/// No twin exists (`clew mappable` finds the marked automaton minimal, all
+/// 16 states told apart) and the start's doors are all told apart, yet
+/// fixed-marker's probes, at most three crossings past S, leave four doors
+/// of U alike, and it stops. Probes to six crossings map it (5358
+/// crossings), but would move a stopped run of Figure 4b, so the limit
+/// stays; this test holds the limitation as it is, to be rewritten when it
+/// goes.
+#[test]
+fn fixed_marker_stops_on_a_world_with_no_twin() {
+    let ends = [
+        (1, 0),
+        (1, 2),
+        (0, 4),
+        (1, 1),
+        (0, 2),
+        (1, 5),
+        (1, 3),
+        (0, 9),
+        (1, 4),
+        (0, 7),
+        (0, 0),
+        (0, 3),
+        (0, 1),
+        (0, 6),
+        (0, 8),
+        (0, 5),
+    ];
+    let ports = vec![ends[..10].to_vec(), ends[10..].to_vec()];
+    let w = Arc::new(World::from_ports(ports, 0, 0).unwrap());
+    assert_eq!(start_doors_alike(&w).unwrap(), 1);
+    let choice = clew::algo::Choice::new("fixed-marker", None).unwrap();
+    let out = run(&w, &choice, None, &mut NullSink);
+    assert!(matches!(out.halt, Some(Halt::Cannot(_))), "{:?}", out.halt);
+    assert!(out.map.is_none());
+    assert_eq!(out.costs.total(), 5740);
+    // Every other algorithm maps it.
+    for choice in choices().into_iter().filter(|c| c.name() != "fixed-marker") {
+        let out = run(&w, &choice, None, &mut NullSink);
+        if matches!(choice.name(), "knots-vertex" | "marker")
+            && matches!(out.halt, Some(Halt::Cannot(_)))
+        {
+            continue;
+        }
+        assert!(out.correct(), "{}: {:?}", choice.label(), out.halt);
+    }
 }
