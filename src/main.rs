@@ -39,11 +39,11 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) => {
             let e = cli::suggest::with_suggestion(e, &args);
-            if !cli::suggest::is_error(&e) {
+            if !cli::usage::is_error(&e) {
                 // Help and --version exit 0; help for a bare group, 2.
                 e.exit();
             }
-            eprintln!("clew: {}", cli::suggest::one_line(&e));
+            eprintln!("clew: {}", cli::usage::one_line(&e));
             return ExitCode::from(2);
         }
     };

@@ -13,6 +13,7 @@ mod scenario;
 mod step;
 pub mod suggest;
 mod trace;
+pub mod usage;
 
 use clap::{Parser, Subcommand};
 

@@ -249,14 +249,16 @@ impl Text {
 /// A pipe cannot be read again, so it gets the second answer.
 pub(super) fn gzip_fault(path: &Path, e: &std::io::Error) -> String {
     let damaged = format!("the gzip data is damaged or truncated ({e}); re-record the trace");
-    let Some(end) = std::fs::metadata(path)
+    let Some(len) = std::fs::metadata(path)
         .ok()
         .filter(|m| m.is_file())
-        .and_then(|_| gzip_members_end(path))
+        .map(|m| m.len())
     else {
         return damaged;
     };
-    let len = std::fs::metadata(path).map_or(end, |m| m.len());
+    let Some(end) = gzip_members_end(path) else {
+        return damaged;
+    };
     if end == 0 || end >= len {
         return damaged;
     }
