@@ -76,6 +76,7 @@ impl<S: Storage> Eq for Map<S> {}
 impl Map {
     /// The doors of map vertex `v`, in increasing order, as one slice: what
     /// the searches read.
+    #[inline]
     pub fn doors_of(&self, v: usize) -> &[Door] {
         &self.doors[self.first[v] as usize..self.first[v + 1] as usize]
     }
@@ -129,15 +130,18 @@ impl<S: Storage> Map<S> {
         self.edges
     }
 
+    #[inline]
     pub fn degree(&self, v: usize) -> usize {
         (self.first[v + 1] - self.first[v]) as usize
     }
 
+    #[inline]
     pub fn door(&self, h: Half) -> Door {
         self.doors[self.index(h)]
     }
 
     /// Where an explored door leads.
+    #[inline]
     pub fn target(&self, h: Half) -> Option<Half> {
         match self.door(h) {
             Door::To(t) => Some(t),
@@ -150,6 +154,7 @@ impl<S: Storage> Map<S> {
         self.open
     }
 
+    #[inline]
     pub fn u_is_empty(&self) -> bool {
         self.open == 0
     }
@@ -159,6 +164,7 @@ impl<S: Storage> Map<S> {
         (0..self.n()).flat_map(move |v| self.open_doors(v).map(move |d| Half::new(v, d)))
     }
 
+    #[inline]
     pub fn open_doors(&self, v: usize) -> impl Iterator<Item = usize> + '_ {
         let from = self.first_open[v] as usize;
         self.doors
@@ -168,11 +174,13 @@ impl<S: Storage> Map<S> {
             .map(move |(i, _)| from + i)
     }
 
+    #[inline]
     pub fn has_open(&self, v: usize) -> bool {
         (self.first_open[v] as usize) < self.degree(v)
     }
 
     /// Keeps `first_open[v]` true after door `door` of v left U.
+    #[inline]
     fn closed(&mut self, v: usize, door: usize) {
         if self.first_open[v] as usize == door {
             let degree = self.degree(v);
@@ -214,6 +222,7 @@ impl<S: Storage> Map<S> {
     }
 
     /// Removes e from U: it is now the edge under exploration.
+    #[inline]
     pub fn take(&mut self, e: Half) {
         let i = self.index(e);
         let door = &mut self.doors[i];
@@ -234,6 +243,7 @@ impl<S: Storage> Map<S> {
         self.join_open_list(v);
     }
 
+    #[inline]
     fn close(&mut self, h: Half, to: Half) {
         let i = self.index(h);
         let door = &mut self.doors[i];
@@ -269,6 +279,7 @@ impl<S: Storage> Map<S> {
     }
 
     /// Loop augmentation: e and `other` are the two ends of one edge.
+    #[inline]
     pub fn join(&mut self, e: Half, other: Half) {
         assert_ne!(e, other, "an edge has two ends");
         self.close(e, other);
@@ -341,6 +352,7 @@ impl<S: Storage> Map<S> {
             .collect()
     }
 
+    #[inline]
     fn index(&self, h: Half) -> usize {
         assert!(
             (h.door as usize) < self.degree(h.v as usize),

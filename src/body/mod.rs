@@ -91,26 +91,31 @@ impl<S: Storage> Body<S> {
         &self.string
     }
 
+    #[inline]
     pub fn costs(&self) -> Costs {
         self.costs
     }
 
+    #[inline]
     pub fn degree(&self) -> usize {
         self.world.degree(self.at)
     }
 
     /// The port behind relative door `door` (0 at a vertex without doors).
+    #[inline]
     pub fn port_of(&self, door: usize) -> usize {
         // A vertex with no doors has no door to name: max(1) keeps it total.
         turn(self.ref_port, door, self.degree().max(1))
     }
 
     /// The relative door of port `port` of the robot's vertex.
+    #[inline]
     pub fn door_of(&self, port: usize) -> usize {
         let d = self.degree().max(1);
         turn(port, d - self.ref_port, d)
     }
 
+    #[inline]
     fn check_door(&self, door: usize) -> Result<usize, Misuse> {
         if door >= self.degree() {
             return misuse(format!(
@@ -122,6 +127,7 @@ impl<S: Storage> Body<S> {
     }
 
     /// Cross door `door`; lays a segment when holding a tied string's free end.
+    #[inline]
     pub fn go(&mut self, door: usize, intent: Intent) -> Result<Step, Misuse> {
         let port = self.check_door(door)?;
         let end = self.world.end(self.at, port);
@@ -147,6 +153,7 @@ impl<S: Storage> Body<S> {
         Ok(door)
     }
 
+    #[inline]
     fn cross(&mut self, vertex: usize, port: usize, intent: Intent) {
         self.at = vertex;
         self.ref_port = port;
@@ -260,6 +267,7 @@ impl<S: Storage> Body<S> {
     // Senses, in the robot's relative doors.
 
     /// Segments lying along relative door `door` here.
+    #[inline]
     pub fn segments(&self, door: usize) -> u32 {
         // A door the vertex does not have carries no string (and must not
         // wrap round to one it has).
@@ -279,6 +287,7 @@ impl<S: Storage> Body<S> {
     }
 
     /// `Some(pointing door)` when the tied end is here.
+    #[inline]
     pub fn tied_here(&self) -> Option<Option<usize>> {
         let (v, port) = self.string.tied()?;
         (v == self.at).then(|| port.map(|p| self.door_of(p)))
@@ -286,6 +295,7 @@ impl<S: Storage> Body<S> {
 
     /// `Some(door of its last segment)` when the free end of a tied long string
     /// is here (held or lying).
+    #[inline]
     pub fn free_end_here(&self) -> Option<Option<usize>> {
         let (v, port) = self.string.free_end()?;
         (v == self.at).then(|| port.map(|p| self.door_of(p)))
@@ -301,6 +311,7 @@ impl<S: Storage> Body<S> {
 
     /// The first knot tied here, without building a list: what the knotted
     /// algorithms read on every arrival.
+    #[inline]
     pub fn first_knot_here(&self) -> Option<(u32, Option<usize>)> {
         let k = self.string.knots_at(self.at).next()?;
         Some((k.id, k.port.map(|p| self.door_of(p))))

@@ -96,6 +96,7 @@ impl<'s> Robot<'s> {
         (self.body, self.hypotheses)
     }
 
+    #[inline]
     fn emit(&mut self, event: Event) -> Result<(), Halt> {
         if self.listens == Listens::Nothing {
             return Ok(());
@@ -103,6 +104,7 @@ impl<'s> Robot<'s> {
         self.sink.event(&event)
     }
 
+    #[inline]
     fn budget(&self) -> Result<(), Halt> {
         match self.max_crossings {
             Some(max) if self.body.costs().total() >= max => Err(Halt::MaxCrossings(max)),
@@ -114,6 +116,7 @@ impl<'s> Robot<'s> {
 
     /// Cross door `door`. A refusal for lack of string is an error here; use
     /// [`Robot::try_go`] where the robot does not know its string's length.
+    #[inline]
     pub fn go(&mut self, door: usize, intent: Intent) -> Result<(), Halt> {
         match self.try_go(door, intent)? {
             Step::Moved => Ok(()),
@@ -123,6 +126,7 @@ impl<'s> Robot<'s> {
         }
     }
 
+    #[inline]
     pub fn try_go(&mut self, door: usize, intent: Intent) -> Result<Step, Halt> {
         self.budget()?;
         let step = self.body.go(door, intent)?;
@@ -176,6 +180,7 @@ impl<'s> Robot<'s> {
     }
 
     /// Tie a knot here, plain or next to `door`; returns its fresh id.
+    #[inline]
     pub fn knot(&mut self, door: Option<usize>) -> Result<u32, Halt> {
         let id = self.body.knot(door)?;
         self.emit(Event::Knot {
@@ -186,6 +191,7 @@ impl<'s> Robot<'s> {
     }
 
     /// Narrate what the algorithm is doing (hypotheses, augmentations, ...).
+    #[inline]
     pub fn note(&mut self, event: Event) -> Result<(), Halt> {
         if event.is_physical() {
             return Err(Halt::Misuse(format!(
@@ -204,6 +210,7 @@ impl<'s> Robot<'s> {
     /// Narrate the test of hypothesis `k` of `of`, `h`, walked by the
     /// relative doors `path`: a `Test` event, its path listed only for a
     /// sink that reads narration.
+    #[inline]
     pub fn test(
         &mut self,
         k: u32,
@@ -225,11 +232,13 @@ impl<'s> Robot<'s> {
 
     // Senses, all relative to the door the robot entered by.
 
+    #[inline]
     pub fn degree(&self) -> usize {
         self.body.degree()
     }
 
     /// Segments lying along `door` here.
+    #[inline]
     pub fn segments(&self, door: usize) -> u32 {
         self.body.segments(door)
     }
@@ -240,11 +249,13 @@ impl<'s> Robot<'s> {
     }
 
     /// `Some(door it points at)` when the tied end is here.
+    #[inline]
     pub fn tied_here(&self) -> Option<Option<usize>> {
         self.body.tied_here()
     }
 
     /// `Some(door its last segment came in by)` when the free end is here.
+    #[inline]
     pub fn free_end_here(&self) -> Option<Option<usize>> {
         self.body.free_end_here()
     }
@@ -255,6 +266,7 @@ impl<'s> Robot<'s> {
 
     /// The first knot here (the knotted algorithms tie at most one per
     /// vertex), like `knots_here().first()` without the list.
+    #[inline]
     pub fn first_knot_here(&self) -> Option<(u32, Option<usize>)> {
         self.body.first_knot_here()
     }
@@ -278,6 +290,7 @@ impl<'s> Robot<'s> {
     }
 
     /// The robot's own count of its crossings.
+    #[inline]
     pub fn costs(&self) -> Costs {
         self.body.costs()
     }

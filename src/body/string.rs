@@ -107,6 +107,7 @@ impl<S: Storage> StringState<S> {
     }
 
     /// The tied end's vertex and pointing port, if tied.
+    #[inline]
     pub fn tied(&self) -> Option<(usize, Option<usize>)> {
         self.tie
     }
@@ -134,6 +135,7 @@ impl<S: Storage> StringState<S> {
 
     /// The free end of a tied long string: its vertex and the port its last
     /// segment came in by (none when nothing is laid).
+    #[inline]
     pub fn free_end(&self) -> Option<(usize, Option<usize>)> {
         if self.length == StringLength::Epsilon {
             return None;
@@ -145,10 +147,12 @@ impl<S: Storage> StringState<S> {
         })
     }
 
+    #[inline]
     pub(super) fn lays_on_move(&self) -> bool {
         self.held && self.tie.is_some() && self.length != StringLength::Epsilon
     }
 
+    #[inline]
     pub(super) fn has_room(&self) -> bool {
         match self.length {
             StringLength::Epsilon => false,
@@ -157,6 +161,7 @@ impl<S: Storage> StringState<S> {
         }
     }
 
+    #[inline]
     pub(super) fn lay(&mut self, world: &World, from: (usize, usize), to: (usize, usize)) {
         self.per_port[world.port_index(from.0, from.1)] += 1;
         self.per_port[world.port_index(to.0, to.1)] += 1;
@@ -177,6 +182,7 @@ impl<S: Storage> StringState<S> {
         }
     }
 
+    #[inline]
     pub fn segments_at(&self, world: &World, v: usize, port: usize) -> u32 {
         self.per_port[world.port_index(v, port)]
     }
@@ -254,6 +260,7 @@ impl<S: Storage> StringState<S> {
         Ok(id)
     }
 
+    #[inline]
     pub fn knots_at(&self, v: usize) -> impl Iterator<Item = &Knot> {
         let mut k = self.first_knot.get(v).copied().unwrap_or(NONE);
         std::iter::from_fn(move || {

@@ -39,11 +39,13 @@ impl World {
         self.ends.len() / 2
     }
 
+    #[inline]
     pub fn degree(&self, v: usize) -> usize {
         (self.first[v + 1] - self.first[v]) as usize
     }
 
     /// The end at the other side of port `p` of `v`.
+    #[inline]
     pub fn end(&self, v: usize, p: usize) -> End {
         let (w, q) = self.ends[self.first[v] as usize + p];
         End {
@@ -64,6 +66,7 @@ impl World {
     }
 
     /// A dense index for the port, `0..2m`, for per-port tables.
+    #[inline]
     pub fn port_index(&self, v: usize, p: usize) -> usize {
         self.first[v] as usize + p
     }
