@@ -82,14 +82,29 @@ impl Map {
     }
 }
 
+/// The vertices a new map has room for before its tables grow.
+const ROOM: usize = 256;
+
 impl<S: Storage> Map<S> {
     /// S = {v0} with `degree` doors, all in U.
     pub fn new(degree: usize) -> Map<S> {
-        let one = |v: u32| S::Table::<u32>::filled(v, 1);
+        // Room for a first few hundred vertices, so that a short run does
+        // not spend its time growing tables (a tenth of a knotted run on a
+        // 20 × 20 lattice went to reallocation). The robot cannot know the
+        // world's size: this is a guess, not a reading of it.
+        let one = |v: u32| {
+            let mut table = S::Table::<u32>::with_capacity(ROOM);
+            table.push(v);
+            table
+        };
         let mut first = one(0);
         first.push(degree as u32);
+        let mut doors = S::Table::with_capacity(4 * ROOM);
+        for _ in 0..degree {
+            doors.push(Door::Open);
+        }
         Map {
-            doors: Table::filled(Door::Open, degree),
+            doors,
             first,
             first_open: one(0),
             with_open: if degree > 0 {
@@ -172,6 +187,13 @@ impl<S: Storage> Map<S> {
             .enumerate()
             .filter(|(_, d)| **d == Door::Open)
             .map(move |(i, _)| from + i)
+    }
+
+    /// The lowest door of v in U: `open_doors(v).next()`, read off the index.
+    #[inline]
+    pub fn first_open(&self, v: usize) -> Option<usize> {
+        let door = self.first_open[v] as usize;
+        (door < self.degree(v)).then_some(door)
     }
 
     #[inline]
@@ -265,14 +287,21 @@ impl<S: Storage> Map<S> {
     pub fn add_vertex(&mut self, e: Half, degree: usize) -> usize {
         assert!(degree >= 1, "a vertex entered by an edge has a door");
         let v = self.n();
-        self.doors.resize(self.doors.len() + degree, Door::Open);
-        self.first.push(self.doors.len() as u32);
-        self.first_open.push(0);
-        self.slot.push(u32::MAX);
-        self.join_open_list(v);
-        self.open += degree;
         let far = Half::new(v, 0);
-        self.close(far, e);
+        // Door 0 is written explored and the rest open, rather than all
+        // open and then closed: the knotted runs add a vertex every other
+        // crossing.
+        self.doors.push(Door::To(e));
+        self.doors.resize(self.doors.len() + degree - 1, Door::Open);
+        self.first.push(self.doors.len() as u32);
+        // Door 1 is the first open one; with one door, 1 = degree says none is.
+        self.first_open.push(1);
+        self.slot.push(u32::MAX);
+        if degree > 1 {
+            self.join_open_list(v);
+        }
+        self.open += degree - 1;
+        self.edits += 1;
         self.close(e, far);
         self.edges += 1;
         v

@@ -120,6 +120,12 @@ impl Search {
     /// The closest e in U from `from` that is not one of `skip`: fewest
     /// crossings, then lowest map vertex, then lowest door.
     pub fn closest_open_but(&mut self, map: &Map, from: usize, skip: &[Half]) -> Option<Half> {
+        if skip.is_empty() {
+            // Only the pebble robots pass doors over: for the others a
+            // vertex's lowest open door is an index, not a scan.
+            let v = self.nearest(map, from, |v| map.has_open(v))?;
+            return map.first_open(v).map(|d| Half::new(v, d));
+        }
         let open = |v: usize| {
             map.open_doors(v)
                 .map(move |d| Half::new(v, d))
