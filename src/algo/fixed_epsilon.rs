@@ -27,7 +27,7 @@
 //!   U is empty from the start, so nothing is tied and the run is done.
 
 use super::nav::greedy;
-use super::search::Search;
+use super::tree::Tree;
 use super::{Map, Params, Pose};
 use crate::body::{Halt, Robot};
 use crate::event::{Case, Event, Half, Intent};
@@ -42,9 +42,9 @@ pub(super) fn run_with(robot: &mut Robot, prune: bool) -> Result<Map, Halt> {
     if robot.degree() > 0 {
         robot.tie(Some(0))?;
     }
-    let mut search = Search::new();
+    let mut tree = Tree::new();
     greedy(robot, map, |robot, map, e| {
-        validate(robot, map, &mut search, e, prune)
+        validate(robot, map, &mut tree, e, prune)
     })
 }
 
@@ -53,28 +53,29 @@ pub(super) fn run_with(robot: &mut Robot, prune: bool) -> Result<Map, Halt> {
 fn validate(
     robot: &mut Robot,
     map: &mut Map,
-    search: &mut Search,
+    tree: &mut Tree,
     e: Half,
     prune: bool,
 ) -> Result<Pose, Halt> {
     // Test paths run up the search tree rooted at v0, which only changes on
-    // an augmentation: one search serves every hypothesis of this e.
+    // an augmentation: one tree serves every hypothesis of this e, and
+    // grows on from the last one's.
+    tree.update(map, e);
     let hypotheses = if prune {
-        hypotheses_of_degree(map, search, robot.degree())
+        hypotheses_of_degree(map, tree, robot.degree())
     } else {
-        search.tree(map, 0);
-        hypotheses(map, search)
+        tree.grow(map, |_| false);
+        hypotheses(map, tree)
     };
-    test_all(robot, map, search, e, &hypotheses, 0, prune)
+    test_all(robot, map, tree, e, &hypotheses, 0, prune)
 }
 
-/// Tests `hypotheses` in order by walks home (`search` holds the tree rooted
-/// at v0), the robot at v_u with its door 0 entry-relative door `turn`, then
+/// Tests `hypotheses` in order by walks home (along `tree`), the robot at v_u with its door 0 entry-relative door `turn`, then
 /// augments S.
 pub(super) fn test_all(
     robot: &mut Robot,
     map: &mut Map,
-    search: &mut Search,
+    tree: &mut Tree,
     e: Half,
     hypotheses: &[Half],
     turn: usize,
@@ -85,9 +86,9 @@ pub(super) fn test_all(
     // comes back by the first door of the last test path, not by e.
     let mut turn = turn;
     for (k, h) in hypotheses.iter().enumerate() {
-        let path = test_path(map, search, *h);
+        let path = test_path(map, tree, *h);
         robot.test(k as u32 + 1, of, *h, || path.clone())?;
-        let degrees = prune.then(|| path_degrees(map, search, h.v as usize));
+        let degrees = prune.then(|| path_degrees(map, tree, h.v as usize));
         let walk = walk(robot, &path, turn, degrees.as_deref())?;
         match walk.verdict {
             Ok(()) => {
@@ -129,7 +130,7 @@ pub(super) fn test_all(
 }
 
 /// U (which no longer holds e) ordered by test path length, then map ids.
-pub(super) fn hypotheses(map: &Map, tree: &Search) -> Vec<Half> {
+pub(super) fn hypotheses(map: &Map, tree: &Tree) -> Vec<Half> {
     let mut u: Vec<Half> = map.u().collect();
     // `u()` is already in map-id order and the sort is stable.
     u.sort_by_key(|h| tree.depth(h.v as usize));
@@ -137,38 +138,49 @@ pub(super) fn hypotheses(map: &Map, tree: &Search) -> Vec<Half> {
 }
 
 /// The hypotheses whose v'_k has degree `d`, in the order of [`hypotheses`]
-/// (the others are what the degree rule drops), with `search` holding the
+/// (the others are what the degree rule drops), with `tree` holding the
 /// tree rooted at v0 as far as their test paths need. U is listed from the
 /// vertices with an open door, an index, not from S, and the tree stops
 /// growing once it has reached them all (with none, it is not grown): an
 /// augmentation then costs what its hypotheses need, not O(|S|).
-pub(super) fn hypotheses_of_degree(map: &Map, search: &mut Search, d: usize) -> Vec<Half> {
-    let mut at: Vec<u32> = map
-        .vertices_with_open()
-        .iter()
-        .copied()
-        .filter(|&v| map.degree(v as usize) == d)
-        .collect();
+pub(super) fn hypotheses_of_degree(map: &Map, tree: &mut Tree, d: usize) -> Vec<Half> {
+    // A vertex is a hypothesis's iff it has a door in U and degree d: read
+    // off the map as the search discovers it, not looked up in a list.
+    let of_degree = |v: usize| map.degree(v) == d;
+    let with_open = map.vertices_with_open();
+    let mut at: Vec<(u32, u32)> = Vec::with_capacity(with_open.len());
+    for &v in with_open.iter() {
+        if of_degree(v as usize) {
+            at.push((0, v));
+        }
+    }
     if at.is_empty() {
         return Vec::new();
     }
-    at.sort_unstable();
-    let mut u: Vec<Half> = at
+    // The tree may have reached some already, v0 always.
+    let mut left = at
         .iter()
-        .flat_map(|&v| {
-            map.open_doors(v as usize)
-                .map(move |b| Half::new(v as usize, b))
-        })
-        .collect();
-    let mut left = at.len() - usize::from(at.binary_search(&0).is_ok());
-    search.tree_until(map, 0, |w| {
-        if at.binary_search(&(w as u32)).is_ok() {
-            left -= 1;
-        }
-        left == 0
-    });
-    // `u` is in map-id order and the sort is stable, as in `hypotheses`.
-    u.sort_by_key(|h| search.depth(h.v as usize));
+        .filter(|&&(_, v)| tree.depth(v as usize).is_none())
+        .count();
+    if left > 0 {
+        tree.grow(map, |w| {
+            if of_degree(w) && map.has_open(w) {
+                left -= 1;
+            }
+            left == 0
+        });
+    }
+    for (depth, v) in &mut at {
+        *depth = tree
+            .depth(*v as usize)
+            .expect("S is connected: the tree reached every vertex it waited for");
+    }
+    // By test path length, then map id and door, as in `hypotheses`.
+    at.sort_unstable();
+    let mut u = Vec::with_capacity(2 * at.len());
+    for &(_, v) in &at {
+        u.extend(map.open_doors(v as usize).map(|b| Half::new(v as usize, b)));
+    }
     u
 }
 
@@ -180,7 +192,7 @@ pub(super) fn hypotheses_of_degree(map: &Map, search: &mut Search, d: usize) -> 
 /// map door t of v0 is (t - 0) mod d(v0) = t. On arrival the robot senses the
 /// string at relative door s (relative to its entry door), so it entered by
 /// the map door (d(v0) - s) mod d(v0): the test passes iff that equals t.
-pub(super) fn test_path(map: &Map, tree: &mut Search, h: Half) -> Vec<u32> {
+pub(super) fn test_path(map: &Map, tree: &Tree, h: Half) -> Vec<u32> {
     let from = h.v as usize;
     let mut entered = h.door as usize;
     let mut path = Vec::with_capacity(tree.depth(from).map_or(0, |d| d as usize) + 1);
@@ -194,7 +206,7 @@ pub(super) fn test_path(map: &Map, tree: &mut Search, h: Half) -> Vec<u32> {
 }
 
 /// The degree S gives each vertex of the test path from v'_k, v0 last.
-pub(super) fn path_degrees(map: &Map, tree: &mut Search, from: usize) -> Vec<usize> {
+pub(super) fn path_degrees(map: &Map, tree: &Tree, from: usize) -> Vec<usize> {
     let mut degrees = Vec::with_capacity(tree.depth(from).map_or(0, |d| d as usize) + 1);
     degrees.push(map.degree(from));
     tree.up_from(map, from, |_, arrival| {

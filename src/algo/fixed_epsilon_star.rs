@@ -33,8 +33,8 @@
 
 use super::fixed_epsilon::{hypotheses_of_degree, retrace, test_path};
 use super::map::Door;
-use super::nav::greedy;
-use super::search::Search;
+use super::nav::{greedy, wrap};
+use super::tree::Tree;
 use super::{Map, Params, Pose};
 use crate::body::{Halt, Robot};
 use crate::event::{Case, Event, Half, Intent};
@@ -44,9 +44,9 @@ pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
     if robot.degree() > 0 {
         robot.tie(Some(0))?;
     }
-    let mut search = Search::new();
+    let mut tree = Tree::new();
     greedy(robot, map, |robot, map, e| {
-        validate(robot, map, &mut search, e)
+        validate(robot, map, &mut tree, e)
     })
 }
 
@@ -54,10 +54,11 @@ pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
 /// points, relative to the door the probe arrived by.
 type Seen = (usize, Option<usize>);
 
-fn validate(robot: &mut Robot, map: &mut Map, search: &mut Search, e: Half) -> Result<Pose, Halt> {
+fn validate(robot: &mut Robot, map: &mut Map, tree: &mut Tree, e: Half) -> Result<Pose, Halt> {
     let d = robot.degree();
     let here = robot.tied_here().map(|s| s.unwrap_or(0));
-    let mut open = hypotheses_of_degree(map, search, d);
+    tree.update(map, e);
+    let mut open = hypotheses_of_degree(map, tree, d);
     open.retain(|h| {
         let y = h.v as usize;
         match here {
@@ -82,7 +83,7 @@ fn validate(robot: &mut Robot, map: &mut Map, search: &mut Search, e: Half) -> R
     let mut k = 0;
     while let Some(&h) = open.first() {
         k += 1;
-        let path = test_path(map, search, h);
+        let path = test_path(map, tree, h);
         robot.test(k, k + open.len() as u32 - 1, h, || path.clone())?;
         if walk_home(robot, map, &mut open, &path, turn)? {
             robot.note(Event::Confirm)?;
@@ -175,7 +176,9 @@ fn sense(robot: &Robot) -> Seen {
 #[inline(always)]
 fn step(map: &Map, at: Option<(usize, usize)>, i: usize) -> Option<((usize, usize), Seen)> {
     let (y, r) = at?;
-    let t = (r + i) % map.degree(y);
+    // r and i are doors of y's degree: a wrap, not a division, on the
+    // path of every open hypothesis at every crossing.
+    let t = wrap(r + i, map.degree(y));
     let Door::To(to) = map.door(Half::new(y, t)) else {
         return None;
     };

@@ -49,6 +49,7 @@ use super::fixed_epsilon::{hypotheses, retrace_from, test_path};
 use super::frame::{Doors, Measured, Memory};
 use super::nav::{Arrival, DEEPEST, greedy_thorough_from};
 use super::search::Search;
+use super::tree::Tree;
 use super::{Door, Map, Params, Pose};
 use crate::body::{Halt, Robot};
 use crate::event::{Case, Event, Half, Intent};
@@ -73,7 +74,7 @@ pub(super) fn go_on_placed(robot: &mut Robot, map: Map, pose: Pose) -> Result<Ma
 /// GREEDY with this robot's validation from S and a pose the robot knows,
 /// the marker lying at v0.
 fn go_on(robot: &mut Robot, map: Map, pose: Pose) -> Result<Map, Halt> {
-    let mut search = Search::new();
+    let mut tree = Tree::new();
     let mut measured = Measured::default();
     // A hypothesis refuted for e stays refuted when e is tried again.
     let mut refuted: HashMap<Half, Vec<Half>> = HashMap::new();
@@ -83,26 +84,27 @@ fn go_on(robot: &mut Robot, map: Map, pose: Pose) -> Result<Map, Halt> {
         measured.deepest = if level >= DEEPEST { DEEP_PROBES } else { 2 };
         let measured = (level > 0).then_some(&mut measured);
         let refuted = refuted.entry(e).or_default();
-        validate(robot, map, &mut search, (e, refuted), measured)
+        validate(robot, map, &mut tree, (e, refuted), measured)
     })
 }
 
 fn validate(
     robot: &mut Robot,
     map: &mut Map,
-    search: &mut Search,
+    tree: &mut Tree,
     (e, refuted): (Half, &mut Vec<Half>),
     mut thorough: Option<&mut Measured>,
 ) -> Result<Arrival, Halt> {
-    search.tree(map, 0);
-    let mut hypotheses = hypotheses(map, search);
+    tree.update(map, e);
+    tree.grow(map, |_| false);
+    let mut hypotheses = hypotheses(map, tree);
     hypotheses.retain(|h| !refuted.contains(h));
     let of = hypotheses.len() as u32;
     let d0 = map.degree(0);
     // The entry-relative index of the robot's door 0 at v_u.
     let mut turn = 0;
     for (k, &h) in hypotheses.iter().enumerate() {
-        let path = test_path(map, search, h);
+        let path = test_path(map, tree, h);
         robot.test(k as u32 + 1, of, h, || path.clone())?;
         let (doors, arrival) = path.split_at(path.len() - 1);
         let mut taken = Vec::with_capacity(doors.len());
@@ -159,7 +161,14 @@ fn validate(
                     // At v0, its frame known: straight to v_k through S.
                     Thorough::Undecided(mut pose) => {
                         robot.note(Event::Defer { e })?;
-                        search.go_to(robot, map, &mut pose, e.v as usize, Intent::Retrace)?;
+                        // Met only where the robot would otherwise stop.
+                        Search::new().go_to(
+                            robot,
+                            map,
+                            &mut pose,
+                            e.v as usize,
+                            Intent::Retrace,
+                        )?;
                         return Ok(Arrival::Deferred(pose));
                     }
                 }

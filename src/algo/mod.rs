@@ -24,6 +24,7 @@ mod movable_epsilon_plus;
 mod search;
 mod string_dfs;
 mod string_dfs_plus;
+mod tree;
 
 pub use map::{Door, Map};
 pub use nav::Pose;

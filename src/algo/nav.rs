@@ -8,7 +8,7 @@ use crate::event::{Event, Half, Intent};
 
 /// `x mod d`, without a division for the usual x < 2d: every crossing turns
 /// a map door into a relative one.
-fn wrap(x: usize, d: usize) -> usize {
+pub(super) fn wrap(x: usize, d: usize) -> usize {
     if x < d {
         x
     } else if x - d < d {

@@ -141,36 +141,12 @@ impl Search {
         self.grow(map, root, |_, _| false);
     }
 
-    /// [`Search::tree`], stopped once `done` says so of a vertex just
-    /// reached. Depths and parents of the vertices reached are those of the whole
-    /// tree: breadth-first order fixes them on discovery.
-    pub fn tree_until(&mut self, map: &Map, root: usize, mut done: impl FnMut(usize) -> bool) {
-        self.grow(map, root, |w, _| done(w));
-    }
-
     /// The depth of `v` in the last search, if it reached v.
     pub fn depth(&self, v: usize) -> Option<u32> {
         self.seen
             .get(v)
             .filter(|s| s.mark == self.stamp)
             .map(|s| s.dist)
-    }
-
-    /// Each crossing from `from` up to the root of the last search, with the
-    /// half-edge it arrives by: one lookup of each edge, no list built.
-    pub fn up_from(&self, map: &Map, from: usize, mut each: impl FnMut(Half, Half)) {
-        assert!(
-            self.depth(from).is_some(),
-            "path: S does not join v{from} to v{}",
-            self.root
-        );
-        let mut v = from;
-        while v != self.root {
-            let h = Half::new(v, self.seen[v].up as usize);
-            let arrival = map.target(h).expect("tree edges are explored");
-            each(h, arrival);
-            v = arrival.v as usize;
-        }
     }
 
     /// The crossings from `from` up to the root of the last search,
@@ -272,36 +248,42 @@ impl Search {
     }
 }
 
+/// Random maps and a plain reading of the order rules, for the tests of
+/// the searches here and in [`super::tree`].
 #[cfg(test)]
-mod tests {
+pub(super) mod testing {
     use super::*;
-    use proptest::prelude::*;
     use std::collections::VecDeque;
 
     /// A map grown by random augmentations: each step closes a chosen open
     /// door, by a new vertex or by joining another open door (self-loops and
     /// parallel edges included).
-    fn grow(steps: &[(u8, u8, u8)]) -> Map {
+    pub fn grow(steps: &[(u8, u8, u8)]) -> Map {
         let mut map = Map::new(3);
-        for &(pick, kind, degree) in steps {
+        for &step in steps {
             let open: Vec<Half> = map.u().collect();
             if open.is_empty() {
                 break;
             }
-            let e = open[pick as usize % open.len()];
-            if kind % 3 == 0 && open.len() > 1 {
-                let others: Vec<Half> = open.iter().copied().filter(|&h| h != e).collect();
-                map.join(e, others[degree as usize % others.len()]);
-            } else {
-                map.add_vertex(e, 1 + degree as usize % 4);
-            }
+            augment(&mut map, open[step.0 as usize % open.len()], step);
         }
         map
     }
 
+    /// One augmentation of e (open or taken): a join with another open door
+    /// when `kind` says so and there is one, else a new vertex.
+    pub fn augment(map: &mut Map, e: Half, (_, kind, degree): (u8, u8, u8)) {
+        let others: Vec<Half> = map.u().filter(|&h| h != e).collect();
+        if kind % 3 == 0 && !others.is_empty() {
+            map.join(e, others[degree as usize % others.len()]);
+        } else {
+            map.add_vertex(e, 1 + degree as usize % 4);
+        }
+    }
+
     /// MODEL.md §5 read the plain way: a full search with a queue, giving
     /// (distance, door to the parent) of every vertex.
-    fn full(map: &Map, root: usize) -> Vec<Option<(u32, u32)>> {
+    pub fn full(map: &Map, root: usize) -> Vec<Option<(u32, u32)>> {
         let mut seen = vec![None; map.n()];
         seen[root] = Some((0, u32::MAX));
         let mut queue = VecDeque::from([root]);
@@ -318,6 +300,13 @@ mod tests {
         }
         seen
     }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::testing::{full, grow};
+    use super::*;
+    use proptest::prelude::*;
 
     fn full_path(map: &Map, from: usize, to: usize) -> Vec<Half> {
         let tree = full(map, to);

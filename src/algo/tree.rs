@@ -1,0 +1,218 @@
+//! The search tree rooted at v0 that the ε-string robots test their
+//! hypotheses along, kept from one exploration to the next.
+//!
+//! A robot that walks home to v0 reads every test path off this tree, and
+//! [`super::search::Search`] would grow it afresh after every augmentation:
+//! O(|S|) each time, most of an ε run's planning. But an augmentation only
+//! changes the doors of the two vertices it joins, and a breadth-first search
+//! reads a vertex's doors only when it takes that vertex off the queue. So
+//! everything the search did before it first took either vertex is the same
+//! on the new S: the tree goes back to that point and grows on from there,
+//! through the same order rules (MODEL.md §5: vertices in queue order,
+//! doors in increasing order, a vertex's parent the first to discover it).
+//! The robot explores where S ends, far from v0, so little is redone.
+//!
+//! The tree learns what changed from the edge each call says is under
+//! exploration: at the next call, that edge's far end is the other vertex.
+//! Anything else (another map, more edits than one augmentation makes) and
+//! the tree starts again from v0: slower, never wrong. A proptest holds it
+//! equal to a fresh search after random augmentations.
+
+use super::map::{Door, Map};
+use crate::event::Half;
+
+/// Not reached (a queue position no vertex has).
+const UNREACHED: u32 = u32::MAX;
+
+#[derive(Debug, Default)]
+pub struct Tree {
+    /// Per map vertex: its depth, the door to its parent, and its place in
+    /// the queue (`UNREACHED`: not discovered yet).
+    nodes: Vec<Node>,
+    /// Map vertices in discovery order (breadth-first order).
+    queue: Vec<u32>,
+    /// `begun[i]`: how many vertices were discovered when the search
+    /// started reading the doors of `queue[i]`.
+    begun: Vec<u32>,
+    /// The queue position whose doors are read next, and the next door.
+    next: usize,
+    door: usize,
+    /// The map this tree was grown on, and the edge under exploration then.
+    edition: Option<(u64, u64)>,
+    exploring: Option<Half>,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Node {
+    dist: u32,
+    up: u32,
+    pos: u32,
+}
+
+const BLANK: Node = Node {
+    dist: 0,
+    up: 0,
+    pos: UNREACHED,
+};
+
+impl Tree {
+    pub fn new() -> Tree {
+        Tree::default()
+    }
+
+    /// Brings the tree to `map`, where `e` is now under exploration; since
+    /// the last call, S may have changed by the augmentation of the edge
+    /// under exploration then (or not at all, when it was put back).
+    pub fn update(&mut self, map: &Map, e: Half) {
+        let (identity, edits) = map.edition();
+        let changed = match (self.edition, self.exploring) {
+            (Some((i, before)), _) if i == identity && before == edits => Some(None),
+            // One augmentation: two doors closed, the old e and its far end.
+            (Some((i, before)), Some(old)) if i == identity && before + 2 == edits => map
+                .target(old)
+                .map(|far| Some((old.v as usize, far.v as usize))),
+            _ => None,
+        };
+        if self.nodes.len() < map.n() {
+            self.nodes.resize(map.n(), BLANK);
+        }
+        match changed {
+            Some(None) => {}
+            Some(Some((x, y))) => self.redo_from(x, y),
+            None => self.restart(),
+        }
+        self.edition = Some((identity, edits));
+        self.exploring = Some(e);
+    }
+
+    /// The search from v0 with nothing done yet.
+    fn restart(&mut self) {
+        self.nodes.fill(BLANK);
+        self.queue.clear();
+        self.begun.clear();
+        self.queue.push(0);
+        self.nodes[0] = Node {
+            dist: 0,
+            up: 0,
+            pos: 0,
+        };
+        (self.next, self.door) = (0, 0);
+    }
+
+    /// Undoes the search from the first time it read the doors of x or y.
+    fn redo_from(&mut self, x: usize, y: usize) {
+        let read = |v: usize| {
+            let pos = self.nodes[v].pos;
+            (pos != UNREACHED && (pos as usize) < self.begun.len()).then_some(pos as usize)
+        };
+        let Some(i) = [read(x), read(y)].into_iter().flatten().min() else {
+            return;
+        };
+        let kept = self.begun[i] as usize;
+        for &v in &self.queue[kept..] {
+            self.nodes[v as usize].pos = UNREACHED;
+        }
+        self.queue.truncate(kept);
+        self.begun.truncate(i);
+        (self.next, self.door) = (i, 0);
+    }
+
+    /// Grows the tree, calling `stop(w)` on each vertex discovered now, in
+    /// discovery order; true ends the growth there (it resumes there next
+    /// time). Vertices reached before are not announced again.
+    pub fn grow(&mut self, map: &Map, mut stop: impl FnMut(usize) -> bool) {
+        while let Some(&v) = self.queue.get(self.next) {
+            let doors = map.doors_of(v as usize);
+            if self.door == 0 {
+                self.begun.push(self.queue.len() as u32);
+            }
+            let dist = self.nodes[v as usize].dist + 1;
+            while let Some(&door) = doors.get(self.door) {
+                self.door += 1;
+                if let Door::To(t) = door
+                    && self.nodes[t.v as usize].pos == UNREACHED
+                {
+                    self.nodes[t.v as usize] = Node {
+                        dist,
+                        up: t.door,
+                        pos: self.queue.len() as u32,
+                    };
+                    self.queue.push(t.v);
+                    if stop(t.v as usize) {
+                        return;
+                    }
+                }
+            }
+            (self.next, self.door) = (self.next + 1, 0);
+        }
+    }
+
+    /// The depth of `v`, if the tree has reached it.
+    pub fn depth(&self, v: usize) -> Option<u32> {
+        self.nodes
+            .get(v)
+            .filter(|n| n.pos != UNREACHED)
+            .map(|n| n.dist)
+    }
+
+    /// Each crossing from `from` up to v0, with the half-edge it arrives by.
+    pub fn up_from(&self, map: &Map, from: usize, mut each: impl FnMut(Half, Half)) {
+        assert!(
+            self.depth(from).is_some(),
+            "path: the tree has not reached v{from}"
+        );
+        let mut v = from;
+        while v != 0 {
+            let h = Half::new(v, self.nodes[v].up as usize);
+            let arrival = map.target(h).expect("tree edges are explored");
+            each(h, arrival);
+            v = arrival.v as usize;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algo::search::testing::{augment, full};
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 300, failure_persistence: None, ..ProptestConfig::default() })]
+        /// After each augmentation of a random map, the tree grown on (in
+        /// random stretches) agrees with a fresh search from v0.
+        #[test]
+        fn agrees_with_a_fresh_search(steps in prop::collection::vec(any::<(u8, u8, u8)>(), 1..40), stops in prop::collection::vec(0usize..6, 40)) {
+            let mut tree = Tree::new();
+            let mut map = Map::new(3);
+            for (k, step) in steps.iter().enumerate() {
+                let Some(e) = map.u().nth(step.0 as usize % map.u_len().max(1)) else {
+                    break;
+                };
+                map.take(e);
+                tree.update(&map, e);
+                // Part of the tree, as a robot that needs only some of it grows it.
+                let mut left = stops[k];
+                tree.grow(&map, |_| {
+                    left = left.saturating_sub(1);
+                    left == 0
+                });
+                augment(&mut map, e, *step);
+                let mut whole = Tree::new();
+                whole.update(&map, e);
+                whole.grow(&map, |_| false);
+                tree.update(&map, e);
+                tree.grow(&map, |_| false);
+                let want = full(&map, 0);
+                for (v, want) in want.iter().enumerate() {
+                    prop_assert_eq!(tree.depth(v), want.map(|w| w.0));
+                    prop_assert_eq!(whole.depth(v), want.map(|w| w.0));
+                    if v != 0 {
+                        prop_assert_eq!(tree.nodes[v].up, want.unwrap().1);
+                    }
+                }
+                prop_assert_eq!(&tree.queue, &whole.queue);
+            }
+        }
+    }
+}
