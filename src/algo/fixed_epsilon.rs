@@ -26,11 +26,13 @@
 //! - A world of one vertex and no edge has no door to point the string at:
 //!   U is empty from the start, so nothing is tied and the run is done.
 
-use super::nav::greedy;
+use super::nav::{Plan, greedy_with};
+use super::search::Search;
 use super::tree::Tree;
 use super::{Map, Params, Pose};
 use crate::body::{Halt, Robot};
 use crate::event::{Case, Event, Half, Intent};
+use std::cell::RefCell;
 
 pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
     run_with(robot, false)
@@ -42,10 +44,47 @@ pub(super) fn run_with(robot: &mut Robot, prune: bool) -> Result<Map, Halt> {
     if robot.degree() > 0 {
         robot.tie(Some(0))?;
     }
-    let mut tree = Tree::new();
-    greedy(robot, map, |robot, map, e| {
-        validate(robot, map, &mut tree, e, prune)
+    let tree = RefCell::new(Tree::new());
+    greedy_with(robot, map, &mut FromV0(&tree), |robot, map, e| {
+        validate(robot, map, &mut tree.borrow_mut(), e, prune)
     })
+}
+
+/// GREEDY planned from v0, where a loop leaves the robot, off the tree its
+/// test paths run along (a search from v0 would pass most of S), and from
+/// elsewhere by a search from where it stands.
+pub(super) struct FromV0<'t>(pub &'t RefCell<Tree>);
+
+impl Plan for FromV0<'_> {
+    fn closest(
+        &mut self,
+        search: &mut Search,
+        map: &Map,
+        from: usize,
+        skip: &[Half],
+    ) -> Option<Half> {
+        if from == 0 && skip.is_empty() {
+            self.0.borrow_mut().nearest_open(map)
+        } else {
+            search.closest_open_but(map, from, skip)
+        }
+    }
+
+    fn go_to(
+        &mut self,
+        search: &mut Search,
+        robot: &mut Robot,
+        map: &Map,
+        pose: &mut Pose,
+        to: usize,
+    ) -> Result<(), Halt> {
+        if pose.at != 0 || to == 0 {
+            return search.go_to(robot, map, pose, to, Intent::Travel);
+        }
+        let mut tree = self.0.borrow_mut();
+        let path = tree.path_from_v0(map, to);
+        pose.walk(robot, map, path, Intent::Travel)
+    }
 }
 
 /// At v_u, just entered by e: tests the hypotheses in order, then augments S.
@@ -64,7 +103,7 @@ fn validate(
     let hypotheses = if prune {
         hypotheses_of_degree(map, tree, robot.degree())
     } else {
-        tree.grow(map, |_| false);
+        tree.grow(map, |_, _| false);
         hypotheses(map, tree)
     };
     test_all(robot, map, tree, e, &hypotheses, 0, prune)
@@ -163,7 +202,7 @@ pub(super) fn hypotheses_of_degree(map: &Map, tree: &mut Tree, d: usize) -> Vec<
         .filter(|&&(_, v)| tree.depth(v as usize).is_none())
         .count();
     if left > 0 {
-        tree.grow(map, |w| {
+        tree.grow(map, |w, _| {
             if of_degree(w) && map.has_open(w) {
                 left -= 1;
             }

@@ -96,7 +96,7 @@ fn validate(
     mut thorough: Option<&mut Measured>,
 ) -> Result<Arrival, Halt> {
     tree.update(map, e);
-    tree.grow(map, |_| false);
+    tree.grow(map, |_, _| false);
     let mut hypotheses = hypotheses(map, tree);
     hypotheses.retain(|h| !refuted.contains(h));
     let of = hypotheses.len() as u32;

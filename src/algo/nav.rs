@@ -112,9 +112,65 @@ impl From<Pose> for Arrival {
 pub(super) fn greedy<A: Into<Arrival>>(
     robot: &mut Robot,
     map: Map,
+    arrive: impl FnMut(&mut Robot, &mut Map, Half) -> Result<A, Halt>,
+) -> Result<Map, Halt> {
+    greedy_with(robot, map, &mut BySearch, arrive)
+}
+
+/// How GREEDY finds the closest edge of U and travels to it. A robot that
+/// keeps a search of its own (the ε robots' tree rooted at v0, where they
+/// stand after every loop) answers from it, with the answers of
+/// [`Search`], which [`BySearch`] gives.
+pub(super) trait Plan {
+    /// The closest e in U from `from`, passing over `skip`.
+    fn closest(
+        &mut self,
+        search: &mut Search,
+        map: &Map,
+        from: usize,
+        skip: &[Half],
+    ) -> Option<Half>;
+
+    /// Travels along the shortest S-path to map vertex `to`.
+    fn go_to(
+        &mut self,
+        search: &mut Search,
+        robot: &mut Robot,
+        map: &Map,
+        pose: &mut Pose,
+        to: usize,
+    ) -> Result<(), Halt> {
+        search.go_to(robot, map, pose, to, Intent::Travel)
+    }
+}
+
+/// GREEDY's plans by GREEDY's own search.
+pub(super) struct BySearch;
+
+impl Plan for BySearch {
+    fn closest(
+        &mut self,
+        search: &mut Search,
+        map: &Map,
+        from: usize,
+        skip: &[Half],
+    ) -> Option<Half> {
+        search.closest_open_but(map, from, skip)
+    }
+}
+
+/// [`greedy`], planned by `plan`.
+pub(super) fn greedy_with<A: Into<Arrival>>(
+    robot: &mut Robot,
+    map: Map,
+    plan: &mut impl Plan,
     mut arrive: impl FnMut(&mut Robot, &mut Map, Half) -> Result<A, Halt>,
 ) -> Result<Map, Halt> {
-    explore(robot, map, |robot, map, e, _| arrive(robot, map, e))
+    let arrive = |robot: &mut Robot, map: &mut Map, e, _| arrive(robot, map, e);
+    match explore_from(robot, map, Pose::start(), 0, plan, arrive)? {
+        Explored::Done(map) => Ok(map),
+        Explored::Stuck { map, .. } => Err(stuck(&map)),
+    }
 }
 
 /// How GREEDY ended.
@@ -143,7 +199,7 @@ pub(super) fn greedy_or_stuck<A: Into<Arrival>>(
     map: Map,
     arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
 ) -> Result<Explored, Halt> {
-    explore_from(robot, map, Pose::start(), 1, arrive)
+    explore_from(robot, map, Pose::start(), 1, &mut BySearch, arrive)
 }
 
 /// GREEDY for a robot that can try harder, going on from S and a pose the
@@ -158,7 +214,7 @@ pub(super) fn greedy_thorough_from<A: Into<Arrival>>(
     pose: Pose,
     arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
 ) -> Result<Map, Halt> {
-    match explore_from(robot, map, pose, DEEPEST, arrive)? {
+    match explore_from(robot, map, pose, DEEPEST, &mut BySearch, arrive)? {
         Explored::Done(map) => Ok(map),
         Explored::Stuck { map, .. } => Err(stuck(&map)),
     }
@@ -167,18 +223,6 @@ pub(super) fn greedy_thorough_from<A: Into<Arrival>>(
 /// The last level of effort of [`greedy_thorough_from`].
 pub(super) const DEEPEST: u8 = 2;
 
-/// The loop of GREEDY, with no further levels of effort.
-fn explore<A: Into<Arrival>>(
-    robot: &mut Robot,
-    map: Map,
-    arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
-) -> Result<Map, Halt> {
-    match explore_from(robot, map, Pose::start(), 0, arrive)? {
-        Explored::Done(map) => Ok(map),
-        Explored::Stuck { map, .. } => Err(stuck(&map)),
-    }
-}
-
 /// The loop of GREEDY; levels of effort above 0, up to `deepest`, only
 /// for a robot that can do more when asked to.
 fn explore_from<A: Into<Arrival>>(
@@ -186,13 +230,14 @@ fn explore_from<A: Into<Arrival>>(
     mut map: Map,
     mut pose: Pose,
     deepest: u8,
+    plan: &mut impl Plan,
     mut arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
 ) -> Result<Explored, Halt> {
     let mut search = Search::new();
     let (mut deferred, mut thorough) = (Vec::new(), 0u8);
     // U empty ends the run before a last search of all S finds nothing.
     while !map.u_is_empty() {
-        let Some(e) = search.closest_open_but(&map, pose.at, &deferred) else {
+        let Some(e) = plan.closest(&mut search, &map, pose.at, &deferred) else {
             if thorough >= deepest {
                 return Ok(Explored::Stuck { map, pose });
             }
@@ -202,7 +247,7 @@ fn explore_from<A: Into<Arrival>>(
         };
         map.take(e);
         robot.note(Event::Explore { e })?;
-        search.go_to(robot, &map, &mut pose, e.v as usize, Intent::Travel)?;
+        plan.go_to(&mut search, robot, &map, &mut pose, e.v as usize)?;
         pose.explore(robot, &map, e.door as usize)?;
         match arrive(robot, &mut map, e, thorough)?.into() {
             Arrival::Known(p) => {

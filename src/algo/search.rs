@@ -187,48 +187,10 @@ impl Search {
         if !reached || self.depth(to).is_none() {
             self.grow(map, from, |w, _| w == to);
         }
-        let Some(mut left) = self.depth(to) else {
-            panic!("path: S does not join v{from} to v{to}");
-        };
-        let mut v = to;
-        while left > 1 {
-            let t = map
-                .doors_of(v)
-                .iter()
-                .find_map(|d| match *d {
-                    Door::To(t) if self.depth(t.v as usize) == Some(left - 1) => Some(t),
-                    _ => None,
-                })
-                .expect("a vertex of the search has a parent");
-            self.path.push(t);
-            v = t.v as usize;
-            left -= 1;
-        }
-        self.path
-            .push(Half::new(from, Self::adjacent(map, from, v)));
-        self.path.reverse();
+        let seen = (&self.seen, self.stamp);
+        let depth = |v: usize| seen.0.get(v).filter(|s| s.mark == seen.1).map(|s| s.dist);
+        read_path(map, from, to, depth, &mut self.path);
         &self.path
-    }
-
-    /// The door of `from` on which the lowest door of its neighbour `to`
-    /// towards it arrives, read from the side of smaller degree: a step next
-    /// to a hub costs the other end's degree, not the hub's.
-    fn adjacent(map: &Map, from: usize, to: usize) -> usize {
-        let ends = |v: usize, w: usize| {
-            map.doors_of(v)
-                .iter()
-                .enumerate()
-                .filter_map(move |(i, d)| match *d {
-                    Door::To(t) if t.v as usize == w => Some((i, t.door as usize)),
-                    _ => None,
-                })
-        };
-        if map.degree(from) < map.degree(to) {
-            ends(from, to).min_by_key(|&(_, far)| far).map(|(i, _)| i)
-        } else {
-            ends(to, from).next().map(|(_, far)| far)
-        }
-        .expect("neighbours in S")
     }
 
     /// Moves the robot to map vertex `to` along the shortest S-path.
@@ -246,6 +208,60 @@ impl Search {
         let path = self.path(map, pose.at, to);
         pose.walk(robot, map, path, intent)
     }
+}
+
+/// The shortest S-path from `from` to `to` (not `from`) into `path`, read
+/// off `depth`, the distances from `from` of a breadth-first search that
+/// has discovered every vertex nearer than `to` ([`Search::path`] says
+/// why this is the path of MODEL.md §5).
+pub(super) fn read_path(
+    map: &Map,
+    from: usize,
+    to: usize,
+    depth: impl Fn(usize) -> Option<u32>,
+    path: &mut Vec<Half>,
+) {
+    path.clear();
+    let Some(mut left) = depth(to) else {
+        panic!("path: S does not join v{from} to v{to}");
+    };
+    let mut v = to;
+    while left > 1 {
+        let t = map
+            .doors_of(v)
+            .iter()
+            .find_map(|d| match *d {
+                Door::To(t) if depth(t.v as usize) == Some(left - 1) => Some(t),
+                _ => None,
+            })
+            .expect("a vertex of the search has a parent");
+        path.push(t);
+        v = t.v as usize;
+        left -= 1;
+    }
+    path.push(Half::new(from, adjacent(map, from, v)));
+    path.reverse();
+}
+
+/// The door of `from` on which the lowest door of its neighbour `to`
+/// towards it arrives, read from the side of smaller degree: a step next
+/// to a hub costs the other end's degree, not the hub's.
+fn adjacent(map: &Map, from: usize, to: usize) -> usize {
+    let ends = |v: usize, w: usize| {
+        map.doors_of(v)
+            .iter()
+            .enumerate()
+            .filter_map(move |(i, d)| match *d {
+                Door::To(t) if t.v as usize == w => Some((i, t.door as usize)),
+                _ => None,
+            })
+    };
+    if map.degree(from) < map.degree(to) {
+        ends(from, to).min_by_key(|&(_, far)| far).map(|(i, _)| i)
+    } else {
+        ends(to, from).next().map(|(_, far)| far)
+    }
+    .expect("neighbours in S")
 }
 
 /// Random maps and a plain reading of the order rules, for the tests of

@@ -19,6 +19,7 @@
 //! equal to a fresh search after random augmentations.
 
 use super::map::{Door, Map};
+use super::search::read_path;
 use crate::event::Half;
 
 /// Not reached (a queue position no vertex has).
@@ -40,6 +41,8 @@ pub struct Tree {
     /// The map this tree was grown on, and the edge under exploration then.
     edition: Option<(u64, u64)>,
     exploring: Option<Half>,
+    /// The last path read off the tree (kept to reuse its buffer).
+    path: Vec<Half>,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -47,6 +50,11 @@ struct Node {
     dist: u32,
     up: u32,
     pos: u32,
+}
+
+/// The depth of `v`, if reached.
+fn depth(nodes: &[Node], v: usize) -> Option<u32> {
+    nodes.get(v).filter(|n| n.pos != UNREACHED).map(|n| n.dist)
 }
 
 const BLANK: Node = Node {
@@ -64,6 +72,13 @@ impl Tree {
     /// the last call, S may have changed by the augmentation of the edge
     /// under exploration then (or not at all, when it was put back).
     pub fn update(&mut self, map: &Map, e: Half) {
+        self.sync(map);
+        self.exploring = Some(e);
+    }
+
+    /// Brings the tree to `map`, as [`Tree::update`] does, with no new edge
+    /// under exploration.
+    fn sync(&mut self, map: &Map) {
         let (identity, edits) = map.edition();
         let changed = match (self.edition, self.exploring) {
             (Some((i, before)), _) if i == identity && before == edits => Some(None),
@@ -82,7 +97,7 @@ impl Tree {
             None => self.restart(),
         }
         self.edition = Some((identity, edits));
-        self.exploring = Some(e);
+        self.exploring = None;
     }
 
     /// The search from v0 with nothing done yet.
@@ -117,10 +132,10 @@ impl Tree {
         (self.next, self.door) = (i, 0);
     }
 
-    /// Grows the tree, calling `stop(w)` on each vertex discovered now, in
-    /// discovery order; true ends the growth there (it resumes there next
-    /// time). Vertices reached before are not announced again.
-    pub fn grow(&mut self, map: &Map, mut stop: impl FnMut(usize) -> bool) {
+    /// Grows the tree, calling `stop(w, depth)` on each vertex discovered
+    /// now, in discovery order; true ends the growth there (it resumes there
+    /// next time). Vertices reached before are not announced again.
+    pub fn grow(&mut self, map: &Map, mut stop: impl FnMut(usize, u32) -> bool) {
         while let Some(&v) = self.queue.get(self.next) {
             let doors = map.doors_of(v as usize);
             if self.door == 0 {
@@ -138,7 +153,7 @@ impl Tree {
                         pos: self.queue.len() as u32,
                     };
                     self.queue.push(t.v);
-                    if stop(t.v as usize) {
+                    if stop(t.v as usize, dist) {
                         return;
                     }
                 }
@@ -147,12 +162,57 @@ impl Tree {
         }
     }
 
+    /// GREEDY's next edge from v0 (MODEL.md §5: the closest vertex with a
+    /// door in U, ties to the lowest map vertex, then its lowest open door),
+    /// as a search from v0 would find it, with the tree brought to `map` and
+    /// grown only as far as that takes.
+    pub fn nearest_open(&mut self, map: &Map) -> Option<Half> {
+        self.sync(map);
+        let mut best: Option<(u32, usize)> = None;
+        let mut consider = |depth: u32, v: usize| {
+            if best.is_none_or(|b| (depth, v) < b) {
+                best = Some((depth, v));
+            }
+        };
+        for &v in map.vertices_with_open().iter() {
+            if let Some(depth) = self.depth(v as usize) {
+                consider(depth, v as usize);
+            }
+        }
+        // Discovery is in order of depth: once a vertex deeper than the
+        // best is discovered, nothing nearer is left to find.
+        let deepest = self.queue.last().map(|&v| self.nodes[v as usize].dist);
+        if best.is_none_or(|(depth, _)| deepest <= Some(depth)) {
+            self.grow(map, |w, depth| {
+                if best.is_some_and(|(b, _)| depth > b) {
+                    return true;
+                }
+                if map.has_open(w) && best.is_none_or(|b| (depth, w) < b) {
+                    best = Some((depth, w));
+                }
+                false
+            });
+        }
+        let (_, v) = best?;
+        map.first_open(v).map(|d| Half::new(v, d))
+    }
+
+    /// The shortest S-path from v0 to `to` (MODEL.md §5, as
+    /// [`super::search::Search::path`] gives it), read off the depths: the
+    /// tree grows until it reaches `to`, all nearer vertices with it.
+    pub fn path_from_v0(&mut self, map: &Map, to: usize) -> &[Half] {
+        self.sync(map);
+        if self.depth(to).is_none() {
+            self.grow(map, |w, _| w == to);
+        }
+        let nodes = &self.nodes;
+        read_path(map, 0, to, |v| depth(nodes, v), &mut self.path);
+        &self.path
+    }
+
     /// The depth of `v`, if the tree has reached it.
     pub fn depth(&self, v: usize) -> Option<u32> {
-        self.nodes
-            .get(v)
-            .filter(|n| n.pos != UNREACHED)
-            .map(|n| n.dist)
+        depth(&self.nodes, v)
     }
 
     /// Each crossing from `from` up to v0, with the half-edge it arrives by.
@@ -174,6 +234,7 @@ impl Tree {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::algo::search::Search;
     use crate::algo::search::testing::{augment, full};
     use proptest::prelude::*;
 
@@ -193,16 +254,21 @@ mod tests {
                 tree.update(&map, e);
                 // Part of the tree, as a robot that needs only some of it grows it.
                 let mut left = stops[k];
-                tree.grow(&map, |_| {
+                tree.grow(&map, |_, _| {
                     left = left.saturating_sub(1);
                     left == 0
                 });
                 augment(&mut map, e, *step);
+                // GREEDY's next edge from v0, read off the tree grown on.
+                let mut from_v0 = Tree::new();
+                from_v0.update(&map, e);
+                prop_assert_eq!(tree.nearest_open(&map), Search::new().closest_open_but(&map, 0, &[]));
+                prop_assert_eq!(from_v0.nearest_open(&map), Search::new().closest_open_but(&map, 0, &[]));
                 let mut whole = Tree::new();
                 whole.update(&map, e);
-                whole.grow(&map, |_| false);
+                whole.grow(&map, |_, _| false);
                 tree.update(&map, e);
-                tree.grow(&map, |_| false);
+                tree.grow(&map, |_, _| false);
                 let want = full(&map, 0);
                 for (v, want) in want.iter().enumerate() {
                     prop_assert_eq!(tree.depth(v), want.map(|w| w.0));
@@ -212,6 +278,10 @@ mod tests {
                     }
                 }
                 prop_assert_eq!(&tree.queue, &whole.queue);
+                for to in 1..map.n() {
+                    let want = Search::new().path(&map, 0, to).to_vec();
+                    prop_assert_eq!(tree.path_from_v0(&map, to), &want[..]);
+                }
             }
         }
     }
