@@ -26,7 +26,7 @@
 //! - A world of one vertex and no edge has no door to point the string at:
 //!   U is empty from the start, so nothing is tied and the run is done.
 
-use super::nav::{Plan, greedy_with};
+use super::nav::{Plan, greedy_with, wrap};
 use super::search::Search;
 use super::tree::Tree;
 use super::{Map, Params, Pose};
@@ -237,7 +237,7 @@ pub(super) fn test_path(map: &Map, tree: &Tree, h: Half) -> Vec<u32> {
     let mut path = Vec::with_capacity(tree.depth(from).map_or(0, |d| d as usize) + 1);
     tree.up_from(map, from, |step, arrival| {
         let d = map.degree(step.v as usize);
-        path.push(((step.door as usize + d - entered) % d) as u32);
+        path.push(wrap(step.door as usize + d - entered, d) as u32);
         entered = arrival.door as usize;
     });
     path.push(entered as u32);
@@ -294,7 +294,7 @@ pub(super) fn walk(
             });
         }
         let d = robot.degree();
-        robot.go((door + d - turn) % d, Intent::Validate)?;
+        robot.go(wrap(door + d - turn, d), Intent::Validate)?;
         taken.push((door, d));
         turn = 0;
     }
@@ -334,7 +334,7 @@ pub(super) fn retrace_from(
     let mut came_back_by = back;
     for &(door, degree) in taken.iter().rev() {
         robot.go(came_back_by, intent)?;
-        came_back_by = (degree - door) % degree;
+        came_back_by = wrap(degree - door, degree);
     }
     Ok(())
 }

@@ -75,7 +75,7 @@ fn validate(robot: &mut Robot, map: &mut Map, tree: &mut Tree, e: Half) -> Resul
             break;
         };
         probed[i] = true;
-        robot.go((i + d - turn) % d, Intent::Validate)?;
+        robot.go(wrap(i + d - turn, d), Intent::Validate)?;
         let seen = sense(robot);
         robot.go(0, Intent::Validate)?;
         turn = i;
@@ -128,7 +128,7 @@ fn walk_home(
     let mut turn = turn;
     for &door in doors {
         let (door, d) = (door as usize, robot.degree());
-        robot.go((door + d - turn) % d, Intent::Validate)?;
+        robot.go(wrap(door + d - turn, d), Intent::Validate)?;
         taken.push((door, d));
         turn = 0;
         let seen = sense(robot);
@@ -178,9 +178,10 @@ fn sense(robot: &Robot) -> Seen {
 fn step(map: &Map, at: Option<(usize, usize)>, i: usize) -> Option<((usize, usize), Seen)> {
     let (y, r) = at?;
     // r and i are doors of y's degree: a wrap, not a division, on the
-    // path of every open hypothesis at every crossing.
-    let t = wrap(r + i, map.degree(y));
-    let Door::To(to) = map.door(Half::new(y, t)) else {
+    // path of every open hypothesis at every crossing, and one slice of
+    // y's doors rather than a lookup of each.
+    let doors = map.doors_of(y);
+    let Door::To(to) = doors[wrap(r + i, doors.len())] else {
         return None;
     };
     let (w, j) = (to.v as usize, to.door as usize);

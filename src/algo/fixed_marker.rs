@@ -47,7 +47,7 @@
 
 use super::fixed_epsilon::{hypotheses, retrace_from, test_path};
 use super::frame::{Doors, Measured, Memory};
-use super::nav::{Arrival, DEEPEST, greedy_thorough_from};
+use super::nav::{Arrival, DEEPEST, greedy_thorough_from, wrap};
 use super::search::Search;
 use super::tree::Tree;
 use super::{Door, Map, Params, Pose};
@@ -120,7 +120,7 @@ fn validate(
                 break;
             }
             let t = if taken.is_empty() { turn } else { 0 };
-            robot.go((door + d - t) % d, Intent::Validate)?;
+            robot.go(wrap(door + d - t, d), Intent::Validate)?;
             taken.push((door, d));
         }
         // The relative door back along the last crossing (or, at v_u, the
@@ -221,7 +221,7 @@ fn validate(
 fn could_have_come(map: &Map, taken: &[(usize, usize)], x: usize) -> bool {
     let (mut v, mut r, mut rel) = (0, x, 0);
     for &(door, degree) in taken.iter().rev() {
-        let t = (r + rel) % map.degree(v);
+        let t = wrap(r + rel, map.degree(v));
         let Some(to) = map.target(Half::new(v, t)) else {
             // Beyond S: nothing more is known.
             return true;
@@ -230,7 +230,7 @@ fn could_have_come(map: &Map, taken: &[(usize, usize)], x: usize) -> bool {
         if w == 0 || map.degree(w) != degree {
             return false;
         }
-        (v, r, rel) = (w, to.door as usize, (degree - door) % degree);
+        (v, r, rel) = (w, to.door as usize, wrap(degree - door, degree));
     }
     let far = Half::new(v, (r + rel) % map.degree(v));
     map.door(far) == Door::Open

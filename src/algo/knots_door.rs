@@ -4,6 +4,7 @@
 //! validation is ever needed: this is plain depth-first search, at most 2m.
 
 use super::knots::{knot_here, start_door, tie_knot};
+use super::nav::wrap;
 use super::{Map, Params, Pose};
 use crate::body::{Halt, Robot};
 use crate::event::{Event, Half, Intent};
@@ -76,7 +77,7 @@ pub(super) fn arrive(robot: &mut Robot, map: &mut Map, e: Half) -> Result<Arriva
     // The knot lies next to map door 0 of y, `knot_door` doors clockwise of
     // the entry door: the entry door is map door -knot_door.
     let d = map.degree(y);
-    let other = Half::new(y, (d - knot_door) % d);
+    let other = Half::new(y, wrap(d - knot_door, d));
     robot.note(Event::Recognise { v: y as u32 })?;
     robot.note(Event::Loop { e, other })?;
     map.join(e, other);

@@ -29,7 +29,7 @@
 
 use super::knots::{knot_here, tie_knot};
 use super::map::Door;
-use super::nav::greedy;
+use super::nav::{greedy, wrap};
 use super::{Map, Params, Pose};
 use crate::body::{Halt, Robot};
 use crate::event::{Event, Half, Intent};
@@ -71,9 +71,9 @@ fn arrive(robot: &mut Robot, map: &mut Map, e: Half) -> Result<Pose, Halt> {
             "knots-vertex: no knot beyond the stringed door {i} of map vertex {y}"
         )));
     };
-    let leads_to_z = |r: usize| match map.door(Half::new(y, (r + i) % d)) {
+    let leads_to_z = |r: usize| match map.door(Half::new(y, wrap(r + i, d))) {
         Door::To(t) => t.v as usize == z,
-        Door::Taken => e == Half::new(y, (r + i) % d) && z == y,
+        Door::Taken => e == Half::new(y, wrap(r + i, d)) && z == y,
         Door::Open => false,
     };
     let (mut r, mut twice) = (None, None);
@@ -102,7 +102,7 @@ fn arrive(robot: &mut Robot, map: &mut Map, e: Half) -> Result<Pose, Halt> {
     // The step crossed map door r + i of y, so the robot stands at its far
     // end, entered there by the door that end names.
     let far = map
-        .target(Half::new(y, (r + i) % d))
+        .target(Half::new(y, wrap(r + i, d)))
         .expect("door r + i leads to z");
     Ok(Pose {
         at: far.v as usize,

@@ -7,7 +7,8 @@ use crate::body::{Halt, Robot};
 use crate::event::{Event, Half, Intent};
 
 /// `x mod d`, without a division for the usual x < 2d: every crossing turns
-/// a map door into a relative one.
+/// a door into a relative one, and a division costs more than the rest of
+/// the turn.
 pub(super) fn wrap(x: usize, d: usize) -> usize {
     if x < d {
         x

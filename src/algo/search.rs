@@ -122,7 +122,11 @@ impl Search {
     pub fn closest_open_but(&mut self, map: &Map, from: usize, skip: &[Half]) -> Option<Half> {
         if skip.is_empty() {
             // Only the pebble robots pass doors over: for the others a
-            // vertex's lowest open door is an index, not a scan.
+            // vertex's lowest open door is an index, not a scan, and most
+            // often the robot stands at it.
+            if let Some(d) = map.first_open(from) {
+                return Some(Half::new(from, d));
+            }
             let v = self.nearest(map, from, |v| map.has_open(v))?;
             return map.first_open(v).map(|d| Half::new(v, d));
         }

@@ -45,6 +45,7 @@
 //! the segment along e (at most n in all).
 
 use super::candidates::Candidates;
+use super::nav::wrap;
 use super::search::Search;
 use super::{Map, Pose};
 use crate::body::{Halt, Robot, Step};
@@ -351,7 +352,7 @@ impl Dfs {
                     predicted[e.door as usize] += 1;
                 }
                 predicted[c] += 1;
-                if (0..d).all(|i| sensed[i] == predicted[(c + i) % d]) {
+                if (0..d).all(|i| sensed[i] == predicted[wrap(c + i, d)]) {
                     if fits.is_some() {
                         return None;
                     }
