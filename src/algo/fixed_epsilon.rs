@@ -183,18 +183,35 @@ pub(super) fn hypotheses(map: &Map, tree: &Tree) -> Vec<Half> {
 /// growing once it has reached them all (with none, it is not grown): an
 /// augmentation then costs what its hypotheses need, not O(|S|).
 pub(super) fn hypotheses_of_degree(map: &Map, tree: &mut Tree, d: usize) -> Vec<Half> {
+    let (mut at, mut u) = (
+        Vec::with_capacity(map.vertices_with_open().len()),
+        Vec::new(),
+    );
+    hypotheses_of_degree_into(map, tree, d, &mut at, &mut u);
+    u
+}
+
+/// [`hypotheses_of_degree`] into `u`, with `at` for room: a robot that asks
+/// on every exploration keeps both.
+pub(super) fn hypotheses_of_degree_into(
+    map: &Map,
+    tree: &mut Tree,
+    d: usize,
+    at: &mut Vec<(u32, u32)>,
+    u: &mut Vec<Half>,
+) {
     // A vertex is a hypothesis's iff it has a door in U and degree d: read
     // off the map as the search discovers it, not looked up in a list.
     let of_degree = |v: usize| map.degree(v) == d;
-    let with_open = map.vertices_with_open();
-    let mut at: Vec<(u32, u32)> = Vec::with_capacity(with_open.len());
-    for &v in with_open.iter() {
+    at.clear();
+    u.clear();
+    for &v in map.vertices_with_open().iter() {
         if of_degree(v as usize) {
             at.push((0, v));
         }
     }
     if at.is_empty() {
-        return Vec::new();
+        return;
     }
     // The tree may have reached some already, v0 always.
     let mut left = at
@@ -209,18 +226,17 @@ pub(super) fn hypotheses_of_degree(map: &Map, tree: &mut Tree, d: usize) -> Vec<
             left == 0
         });
     }
-    for (depth, v) in &mut at {
+    for (depth, v) in at.iter_mut() {
         *depth = tree
             .depth(*v as usize)
             .expect("S is connected: the tree reached every vertex it waited for");
     }
     // By test path length, then map id and door, as in `hypotheses`.
     at.sort_unstable();
-    let mut u = Vec::with_capacity(2 * at.len());
-    for &(_, v) in &at {
+    u.reserve(2 * at.len());
+    for &(_, v) in at.iter() {
         u.extend(map.open_doors(v as usize).map(|b| Half::new(v as usize, b)));
     }
-    u
 }
 
 /// The test path of h' = (v'_k, b): relative doors along the shortest S-path
@@ -232,16 +248,23 @@ pub(super) fn hypotheses_of_degree(map: &Map, tree: &mut Tree, d: usize) -> Vec<
 /// string at relative door s (relative to its entry door), so it entered by
 /// the map door (d(v0) - s) mod d(v0): the test passes iff that equals t.
 pub(super) fn test_path(map: &Map, tree: &Tree, h: Half) -> Vec<u32> {
+    let mut path = Vec::new();
+    test_path_into(map, tree, h, &mut path);
+    path
+}
+
+/// [`test_path`] into `path`.
+pub(super) fn test_path_into(map: &Map, tree: &Tree, h: Half, path: &mut Vec<u32>) {
     let from = h.v as usize;
     let mut entered = h.door as usize;
-    let mut path = Vec::with_capacity(tree.depth(from).map_or(0, |d| d as usize) + 1);
+    path.clear();
+    path.reserve(tree.depth(from).map_or(0, |d| d as usize) + 1);
     tree.up_from(map, from, |step, arrival| {
         let d = map.degree(step.v as usize);
         path.push(wrap(step.door as usize + d - entered, d) as u32);
         entered = arrival.door as usize;
     });
     path.push(entered as u32);
-    path
 }
 
 /// The degree S gives each vertex of the test path from v'_k, v0 last.

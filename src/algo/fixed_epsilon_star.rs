@@ -31,7 +31,7 @@
 //!   a consistent probe is not a proof, only the string at v0 is. The last
 //!   one standing is confirmed only by reaching v0 the way it says.
 
-use super::fixed_epsilon::{FromV0, hypotheses_of_degree, retrace, test_path};
+use super::fixed_epsilon::{FromV0, hypotheses_of_degree_into, retrace, test_path_into};
 use super::map::Door;
 use super::nav::{greedy_with, wrap};
 use super::tree::Tree;
@@ -46,20 +46,41 @@ pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
         robot.tie(Some(0))?;
     }
     let tree = RefCell::new(Tree::new());
+    let mut room = Room::default();
     greedy_with(robot, map, &mut FromV0(&tree), |robot, map, e| {
-        validate(robot, map, &mut tree.borrow_mut(), e)
+        validate(robot, map, (&mut tree.borrow_mut(), &mut room), e)
     })
+}
+
+/// The lists a validation builds, kept from one to the next: an exploration
+/// tests a few hypotheses in a few crossings each, where allocating them
+/// afresh was a tenth of the run.
+#[derive(Default)]
+struct Room {
+    at: Vec<(u32, u32)>,
+    open: Vec<Half>,
+    probed: Vec<bool>,
+    classes: Vec<(Seen, usize)>,
+    path: Vec<u32>,
+    states: Vec<Option<(usize, usize)>>,
+    taken: Vec<(usize, usize)>,
 }
 
 /// What a probe senses at the neighbour: its degree and where the string
 /// points, relative to the door the probe arrived by.
 type Seen = (usize, Option<usize>);
 
-fn validate(robot: &mut Robot, map: &mut Map, tree: &mut Tree, e: Half) -> Result<Pose, Halt> {
+fn validate(
+    robot: &mut Robot,
+    map: &mut Map,
+    (tree, room): (&mut Tree, &mut Room),
+    e: Half,
+) -> Result<Pose, Halt> {
     let d = robot.degree();
     let here = robot.tied_here().map(|s| s.unwrap_or(0));
     tree.update(map, e);
-    let mut open = hypotheses_of_degree(map, tree, d);
+    let open = &mut room.open;
+    hypotheses_of_degree_into(map, tree, d, &mut room.at, open);
     open.retain(|h| {
         let y = h.v as usize;
         match here {
@@ -69,9 +90,11 @@ fn validate(robot: &mut Robot, map: &mut Map, tree: &mut Tree, e: Half) -> Resul
     });
     // Entry-relative index of the robot's door 0 at v_u.
     let mut turn = 0;
-    let mut probed = vec![false; d];
+    let probed = &mut room.probed;
+    probed.clear();
+    probed.resize(d, false);
     while !open.is_empty() {
-        let Some(i) = best_probe(map, &open, &probed) else {
+        let Some(i) = best_probe(map, open, probed, &mut room.classes) else {
             break;
         };
         probed[i] = true;
@@ -84,9 +107,11 @@ fn validate(robot: &mut Robot, map: &mut Map, tree: &mut Tree, e: Half) -> Resul
     let mut k = 0;
     while let Some(&h) = open.first() {
         k += 1;
-        let path = test_path(map, tree, h);
+        let path = &mut room.path;
+        test_path_into(map, tree, h, path);
         robot.test(k, k + open.len() as u32 - 1, h, || path.clone())?;
-        if walk_home(robot, map, &mut open, &path, turn)? {
+        let lists = (&mut room.states, &mut room.taken);
+        if walk_home(robot, map, (open, lists), path, turn)? {
             robot.note(Event::Confirm)?;
             robot.note(Event::Loop { e, other: h })?;
             map.join(e, h);
@@ -110,6 +135,16 @@ fn validate(robot: &mut Robot, map: &mut Map, tree: &mut Tree, e: Half) -> Resul
     })
 }
 
+/// The open hypotheses, and room for their predicted states and the
+/// crossings of a walk.
+type Lists<'r> = (
+    &'r mut Vec<Half>,
+    (
+        &'r mut Vec<Option<(usize, usize)>>,
+        &'r mut Vec<(usize, usize)>,
+    ),
+);
+
 /// Walks the test path of `open[0]` from v_u (door 0 entry-relative `turn`);
 /// after each crossing drops every open hypothesis that predicted something
 /// else along the same doors. The walked one still open at the end is
@@ -117,14 +152,15 @@ fn validate(robot: &mut Robot, map: &mut Map, tree: &mut Tree, e: Half) -> Resul
 fn walk_home(
     robot: &mut Robot,
     map: &Map,
-    open: &mut Vec<Half>,
+    (open, (states, taken)): Lists,
     path: &[u32],
     turn: usize,
 ) -> Result<bool, Halt> {
     let h = open[0];
     let doors = &path[..path.len() - 1];
-    let mut states: Vec<Option<(usize, usize)>> = open.iter().map(|h| Some(start(*h))).collect();
-    let mut taken = Vec::with_capacity(doors.len());
+    states.clear();
+    states.extend(open.iter().map(|h| Some(start(*h))));
+    taken.clear();
     let mut turn = turn;
     for &door in doors {
         let (door, d) = (door as usize, robot.degree());
@@ -148,7 +184,7 @@ fn walk_home(
                 case: Case::Degree,
                 after: taken.len() as u32,
             })?;
-            retrace(robot, &taken)?;
+            retrace(robot, taken)?;
             return Ok(false);
         }
     }
@@ -191,9 +227,13 @@ fn step(map: &Map, at: Option<(usize, usize)>, i: usize) -> Option<((usize, usiz
 
 /// The most informative door not probed yet (see the module doc), if any
 /// hypothesis predicts something through it.
-fn best_probe(map: &Map, open: &[Half], probed: &[bool]) -> Option<usize> {
+fn best_probe(
+    map: &Map,
+    open: &[Half],
+    probed: &[bool],
+    classes: &mut Vec<(Seen, usize)>,
+) -> Option<usize> {
     let mut best: Option<((usize, usize), usize)> = None;
-    let mut classes: Vec<(Seen, usize)> = Vec::new();
     for i in (1..probed.len()).filter(|&i| !probed[i]) {
         classes.clear();
         let mut silent = 0;
