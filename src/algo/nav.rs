@@ -1,7 +1,7 @@
 //! Moving within S: the robot knows which map vertex it stands on and which
 //! map door its relative door 0 is, and turns map doors into relative doors.
 
-use super::map::Map;
+use super::map::{Door, Map};
 use super::search::Search;
 use crate::body::{Halt, Robot};
 use crate::event::{Event, Half, Intent};
@@ -52,11 +52,14 @@ impl Pose {
         door: usize,
         intent: Intent,
     ) -> Result<(), Halt> {
-        let h = Half::new(self.at, door);
-        let to = map
-            .target(h)
-            .ok_or_else(|| Halt::Misuse(format!("cross: {h} is not explored")))?;
-        robot.go(self.relative(map, door), intent)?;
+        // One slice of this vertex's doors serves the lookup and the turn.
+        let doors = map.doors_of(self.at);
+        let Some(&Door::To(to)) = doors.get(door) else {
+            let h = Half::new(self.at, door);
+            return Err(Halt::Misuse(format!("cross: {h} is not explored")));
+        };
+        let d = doors.len();
+        robot.go(wrap(door + d - self.ref_door, d), intent)?;
         *self = Pose {
             at: to.v as usize,
             ref_door: to.door as usize,

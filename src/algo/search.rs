@@ -1,7 +1,8 @@
 //! Every breadth-first search of S, in one place: the order rules of
 //! MODEL.md §5 (vertices in queue order, doors in increasing order, the first
-//! discovery sets a vertex's parent and parent edge) live in [`Search::grow`]
-//! and nowhere else.
+//! discovery sets a vertex's parent and parent edge) live in [`Search::grow`],
+//! and in [`super::tree::Tree`] only for the one search that is kept across
+//! augmentations (its proptest holds it equal to a search here).
 //!
 //! The searches stop as soon as they know the answer and keep their tables
 //! between calls, so a move near the robot costs a few vertices, not |S|:
@@ -52,27 +53,30 @@ impl Search {
         let stamp = self.stamp;
         self.root = root;
         self.edition = map.edition();
-        self.queue.clear();
-        self.queue.push(root as u32);
-        self.seen[root] = Seen {
+        // Local handles, so that a push onto the queue does not make the
+        // records' table be looked up again at every door.
+        let (records, queue) = (&mut self.seen[..], &mut self.queue);
+        queue.clear();
+        queue.push(root as u32);
+        records[root] = Seen {
             mark: stamp,
             dist: 0,
             up: 0,
         };
         let mut next = 0;
-        while let Some(&v) = self.queue.get(next) {
+        while let Some(&v) = queue.get(next) {
             next += 1;
-            let dist = self.seen[v as usize].dist + 1;
+            let dist = records[v as usize].dist + 1;
             for door in map.doors_of(v as usize) {
                 if let Door::To(t) = *door {
-                    let seen = &mut self.seen[t.v as usize];
+                    let seen = &mut records[t.v as usize];
                     if seen.mark != stamp {
                         *seen = Seen {
                             mark: stamp,
                             dist,
                             up: t.door,
                         };
-                        self.queue.push(t.v);
+                        queue.push(t.v);
                         if stop(t.v as usize, dist) {
                             return;
                         }

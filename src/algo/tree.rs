@@ -136,30 +136,37 @@ impl Tree {
     /// now, in discovery order; true ends the growth there (it resumes there
     /// next time). Vertices reached before are not announced again.
     pub fn grow(&mut self, map: &Map, mut stop: impl FnMut(usize, u32) -> bool) {
-        while let Some(&v) = self.queue.get(self.next) {
-            let doors = map.doors_of(v as usize);
-            if self.door == 0 {
-                self.begun.push(self.queue.len() as u32);
-            }
-            let dist = self.nodes[v as usize].dist + 1;
-            while let Some(&door) = doors.get(self.door) {
-                self.door += 1;
-                if let Door::To(t) = door
-                    && self.nodes[t.v as usize].pos == UNREACHED
-                {
-                    self.nodes[t.v as usize] = Node {
-                        dist,
-                        up: t.door,
-                        pos: self.queue.len() as u32,
-                    };
-                    self.queue.push(t.v);
-                    if stop(t.v as usize, dist) {
-                        return;
+        // Local handles, as in `Search::grow`; the place reached is written
+        // back however the growth ends.
+        let (nodes, queue, begun) = (&mut self.nodes[..], &mut self.queue, &mut self.begun);
+        let (mut next, mut at) = (self.next, self.door);
+        'grow: {
+            while let Some(&v) = queue.get(next) {
+                let doors = map.doors_of(v as usize);
+                if at == 0 {
+                    begun.push(queue.len() as u32);
+                }
+                let dist = nodes[v as usize].dist + 1;
+                while let Some(&door) = doors.get(at) {
+                    at += 1;
+                    if let Door::To(t) = door
+                        && nodes[t.v as usize].pos == UNREACHED
+                    {
+                        nodes[t.v as usize] = Node {
+                            dist,
+                            up: t.door,
+                            pos: queue.len() as u32,
+                        };
+                        queue.push(t.v);
+                        if stop(t.v as usize, dist) {
+                            break 'grow;
+                        }
                     }
                 }
+                (next, at) = (next + 1, 0);
             }
-            (self.next, self.door) = (self.next + 1, 0);
         }
+        (self.next, self.door) = (next, at);
     }
 
     /// GREEDY's next edge from v0 (MODEL.md §5: the closest vertex with a
