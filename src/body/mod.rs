@@ -143,6 +143,9 @@ impl<S: Storage> Body<S> {
     }
 
     /// Cross back along the last laid segment, picking it up. Returns the door.
+    // Always inlined (with `unlay`) into the robot's rewind, one call a
+    // rewind; forcing `Robot::try_go` in too made lattice runs slower.
+    #[inline(always)]
     pub fn rewind(&mut self) -> Result<usize, Misuse> {
         let Some(last) = self.string.last_segment_into(self.at) else {
             return misuse("rewind needs the free end in hand and a last segment ending here");

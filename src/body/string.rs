@@ -174,6 +174,7 @@ impl<S: Storage> StringState<S> {
         (self.held && last.to().0 == at).then_some(last)
     }
 
+    #[inline(always)]
     pub(super) fn unlay(&mut self, world: &World) {
         if let Some(s) = self.laid.pop() {
             let (from, to) = (s.from(), s.to());
