@@ -103,14 +103,13 @@ fn validate(
     let hypotheses = if prune {
         hypotheses_of_degree(map, tree, robot.degree())
     } else {
-        tree.grow(map, |_, _| false);
         hypotheses(map, tree)
     };
     test_all(robot, map, tree, e, &hypotheses, 0, prune)
 }
 
-/// Tests `hypotheses` in order by walks home (along `tree`), the robot at v_u with its door 0 entry-relative door `turn`, then
-/// augments S.
+/// Tests `hypotheses` in order by walks home (along `tree`), the robot at
+/// v_u with its door 0 entry-relative door `turn`, then augments S.
 pub(super) fn test_all(
     robot: &mut Robot,
     map: &mut Map,
@@ -168,8 +167,10 @@ pub(super) fn test_all(
     })
 }
 
-/// U (which no longer holds e) ordered by test path length, then map ids.
-pub(super) fn hypotheses(map: &Map, tree: &Tree) -> Vec<Half> {
+/// U (which no longer holds e) ordered by test path length, then map ids,
+/// `tree` grown whole first.
+pub(super) fn hypotheses(map: &Map, tree: &mut Tree) -> Vec<Half> {
+    tree.grow(map, |_, _| false);
     let mut u: Vec<Half> = map.u().collect();
     // `u()` is already in map-id order and the sort is stable.
     u.sort_by_key(|h| tree.depth(h.v as usize));

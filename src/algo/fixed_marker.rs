@@ -96,7 +96,6 @@ fn validate(
     mut thorough: Option<&mut Measured>,
 ) -> Result<Arrival, Halt> {
     tree.update(map, e);
-    tree.grow(map, |_, _| false);
     let mut hypotheses = hypotheses(map, tree);
     hypotheses.retain(|h| !refuted.contains(h));
     let of = hypotheses.len() as u32;

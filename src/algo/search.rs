@@ -127,7 +127,9 @@ impl Search {
         if skip.is_empty() {
             // Only the pebble robots pass doors over: for the others a
             // vertex's lowest open door is an index, not a scan, and most
-            // often the robot stands at it.
+            // often the robot stands at it. `nearest` would answer the same
+            // from `from`, through a call the knotted robots make on every
+            // step (callgrind: knots-greedy +2.5 % without this).
             if let Some(d) = map.first_open(from) {
                 return Some(Half::new(from, d));
             }
@@ -165,13 +167,9 @@ impl Search {
             "path: S does not join v{from} to v{}",
             self.root
         );
-        self.path.clear();
-        let mut v = from;
-        while v != self.root {
-            let h = Half::new(v, self.seen[v].up as usize);
-            self.path.push(h);
-            v = map.target(h).expect("tree edges are explored").v as usize;
-        }
+        let (seen, path) = (&self.seen, &mut self.path);
+        path.clear();
+        climb(map, from, self.root, |v| seen[v].up, |h, _| path.push(h));
         &self.path
     }
 
@@ -249,6 +247,24 @@ pub(super) fn read_path(
     }
     path.push(Half::new(from, adjacent(map, from, v)));
     path.reverse();
+}
+
+/// Each crossing from `from` up to `root` along a search tree's parents
+/// (`up(v)`: v's door to its parent), with the half-edge it arrives by.
+pub(super) fn climb(
+    map: &Map,
+    from: usize,
+    root: usize,
+    up: impl Fn(usize) -> u32,
+    mut each: impl FnMut(Half, Half),
+) {
+    let mut v = from;
+    while v != root {
+        let h = Half::new(v, up(v) as usize);
+        let arrival = map.target(h).expect("tree edges are explored");
+        each(h, arrival);
+        v = arrival.v as usize;
+    }
 }
 
 /// The door of `from` on which the lowest door of its neighbour `to`

@@ -19,7 +19,7 @@
 //! equal to a fresh search after random augmentations.
 
 use super::map::{Door, Map};
-use super::search::read_path;
+use super::search::{climb, read_path};
 use crate::event::Half;
 
 /// Not reached (a queue position no vertex has).
@@ -223,18 +223,12 @@ impl Tree {
     }
 
     /// Each crossing from `from` up to v0, with the half-edge it arrives by.
-    pub fn up_from(&self, map: &Map, from: usize, mut each: impl FnMut(Half, Half)) {
+    pub fn up_from(&self, map: &Map, from: usize, each: impl FnMut(Half, Half)) {
         assert!(
             self.depth(from).is_some(),
             "path: the tree has not reached v{from}"
         );
-        let mut v = from;
-        while v != 0 {
-            let h = Half::new(v, self.nodes[v].up as usize);
-            let arrival = map.target(h).expect("tree edges are explored");
-            each(h, arrival);
-            v = arrival.v as usize;
-        }
+        climb(map, from, 0, |v| self.nodes[v].up, each);
     }
 }
 
