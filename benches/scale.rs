@@ -6,6 +6,8 @@
 //!   200 × 200 lattice, both over at most 10^7 crossings (`max_crossings`):
 //!   the time between a run capped at half its crossings and one capped
 //!   at all but the last, so that setup and the final map check drop out.
+//!   Each repetition times the lattice and then the star, back to back,
+//!   and "ratio" is the median of the repetitions' own ratios.
 //!   The algorithms whose hypotheses per crossing grow with the degree
 //!   (MODEL.md §5: fixed-epsilon, fixed-epsilon+, fixed-marker) run on a
 //!   star of at most 2000 leaves and are judged per hypothesis tested.
@@ -49,39 +51,47 @@ fn star(leaves: usize) -> World {
     world::from_rotation(leaves + 1, &edges, &rotation, 0, 0).expect("a star")
 }
 
-/// (ns per crossing, ns per hypothesis, crossings, hypotheses): the
-/// marginal cost between two capped runs, at half and at all of the
-/// crossings of a run (at most [`MAX`]), so that building the body and
-/// checking the map, which scale with the world and not with the work,
-/// do not count. Medians over the repetitions.
-fn rate(world: &Arc<World>, choice: &Choice) -> (f64, f64, u64, u64) {
-    let whole = clew::run::run(world, choice, Some(MAX), &mut NullSink);
-    let (crossings, hypotheses) = (whole.costs.total(), whole.hypotheses);
-    let (lo, hi) = (crossings / 2, crossings.saturating_sub(1));
-    let timed = |cap: u64| {
-        let t = Instant::now();
-        let out = clew::run::run(world, choice, Some(cap), &mut NullSink);
-        (
-            t.elapsed().as_nanos() as f64,
-            out.costs.total(),
-            out.hypotheses,
-        )
-    };
-    let mut per_crossing = Vec::new();
-    let mut per_hypothesis = Vec::new();
-    for _ in 0..reps() {
-        let (t0, x0, h0) = timed(lo);
-        let (t1, x1, h1) = timed(hi);
-        let dt = (t1 - t0).max(0.0);
-        per_crossing.push(dt / (x1.saturating_sub(x0)).max(1) as f64);
-        per_hypothesis.push(dt / (h1.saturating_sub(h0)).max(1) as f64);
+/// One algorithm on one world, timed as the marginal cost between two
+/// capped runs, at half and at all of the crossings of a run (at most
+/// [`MAX`]), so that building the body and checking the map, which scale
+/// with the world and not with the work, do not count.
+struct Marginal<'a> {
+    world: &'a Arc<World>,
+    choice: &'a Choice,
+    crossings: u64,
+    hypotheses: u64,
+}
+
+impl<'a> Marginal<'a> {
+    fn new(world: &'a Arc<World>, choice: &'a Choice) -> Marginal<'a> {
+        let whole = clew::run::run(world, choice, Some(MAX), &mut NullSink);
+        Marginal {
+            world,
+            choice,
+            crossings: whole.costs.total(),
+            hypotheses: whole.hypotheses,
+        }
     }
-    (
-        median(per_crossing),
-        median(per_hypothesis),
-        crossings,
-        hypotheses,
-    )
+
+    /// One sample: (ns per crossing, ns per hypothesis).
+    fn sample(&self) -> (f64, f64) {
+        let timed = |cap: u64| {
+            let t = Instant::now();
+            let out = clew::run::run(self.world, self.choice, Some(cap), &mut NullSink);
+            (
+                t.elapsed().as_nanos() as f64,
+                out.costs.total(),
+                out.hypotheses,
+            )
+        };
+        let (t0, x0, h0) = timed(self.crossings / 2);
+        let (t1, x1, h1) = timed(self.crossings.saturating_sub(1));
+        let dt = (t1 - t0).max(0.0);
+        (
+            dt / (x1.saturating_sub(x0)).max(1) as f64,
+            dt / (h1.saturating_sub(h0)).max(1) as f64,
+        )
+    }
 }
 
 fn degree() {
@@ -97,7 +107,7 @@ fn degree() {
     let small = leaves.min(2_000);
     let star_small = Arc::new(star(small));
     println!(
-        "degree: star of {leaves} leaves against a 200×200 lattice, at most {MAX} crossings, median of {}",
+        "degree: star of {leaves} leaves against a 200×200 lattice, at most {MAX} crossings, median of {} (each ratio: the median of the repetitions' ratios, the lattice then the star timed back to back)",
         reps()
     );
     println!(
@@ -110,13 +120,25 @@ fn degree() {
             continue;
         }
         let choice = Choice::new(a.name, a.takes_length.then_some(64)).expect("registered");
-        let (l, lh, _, lhyp) = rate(&lattice, &choice);
+        let on_lattice = Marginal::new(&lattice, &choice);
         // MODEL.md's exceptions; fixed-epsilon+ is among them, but its
         // degree rule drops every hypothesis on a star, so it runs on the
         // large one with the rest (as fixed-epsilon* does).
         let per_degree = matches!(a.name, "fixed-epsilon" | "fixed-marker");
         let star = if per_degree { &star_small } else { &star_big };
-        let (s, sh, sx, shyp) = rate(star, &choice);
+        let on_star = Marginal::new(star, &choice);
+        // The two worlds are sampled back to back and each repetition gives
+        // its own ratio, so that a change in the machine's load between
+        // them moves one repetition, not the median.
+        let samples: Vec<((f64, f64), (f64, f64))> = (0..reps())
+            .map(|_| (on_lattice.sample(), on_star.sample()))
+            .collect();
+        let of =
+            |pick: fn(&((f64, f64), (f64, f64))) -> f64| median(samples.iter().map(pick).collect());
+        let (l, lh) = (of(|s| s.0.0), of(|s| s.0.1));
+        let (s, sh) = (of(|s| s.1.0), of(|s| s.1.1));
+        let (ratio, h_ratio) = (of(|s| s.1.0 / s.0.0), of(|s| s.1.1 / s.0.1));
+        let (sx, lhyp, shyp) = (on_star.crossings, on_lattice.hypotheses, on_star.hypotheses);
         let per_h = |ns: f64, h: u64| {
             if h == 0 {
                 "-".to_string()
@@ -125,7 +147,7 @@ fn degree() {
             }
         };
         let h_ratio = if lhyp > 0 && shyp > 0 {
-            format!("{:.2}", sh / lh)
+            format!("{h_ratio:.2}")
         } else {
             "-".into()
         };
@@ -134,7 +156,7 @@ fn degree() {
             choice.label(),
             l,
             s,
-            s / l,
+            ratio,
             per_h(lh, lhyp),
             per_h(sh, shyp),
             h_ratio,

@@ -45,9 +45,21 @@ pub(super) fn run_with(robot: &mut Robot, prune: bool) -> Result<Map, Halt> {
         robot.tie(Some(0))?;
     }
     let tree = RefCell::new(Tree::new());
+    let mut lists = Lists::default();
     greedy_with(robot, map, &mut FromV0(&tree), |robot, map, e| {
-        validate(robot, map, &mut tree.borrow_mut(), e, prune)
+        validate(robot, map, (&mut tree.borrow_mut(), &mut lists), e, prune)
     })
+}
+
+/// The lists a validation builds, kept from one exploration to the next: on
+/// a star `fixed-epsilon+` tests no hypothesis at all, and allocating its
+/// empty lists afresh was a sixth of the run.
+#[derive(Default)]
+struct Lists {
+    at: Vec<(u32, u32)>,
+    hypotheses: Vec<Half>,
+    path: Vec<u32>,
+    degrees: Vec<usize>,
 }
 
 /// GREEDY planned from v0, where a loop leaves the robot, off the tree its
@@ -92,7 +104,7 @@ impl Plan for FromV0<'_> {
 fn validate(
     robot: &mut Robot,
     map: &mut Map,
-    tree: &mut Tree,
+    (tree, lists): (&mut Tree, &mut Lists),
     e: Half,
     prune: bool,
 ) -> Result<Pose, Halt> {
@@ -100,20 +112,24 @@ fn validate(
     // an augmentation: one tree serves every hypothesis of this e, and
     // grows on from the last one's.
     tree.update(map, e);
-    let hypotheses = if prune {
-        hypotheses_of_degree(map, tree, robot.degree())
+    let mut hypotheses = std::mem::take(&mut lists.hypotheses);
+    if prune {
+        hypotheses_of_degree_into(map, tree, robot.degree(), &mut lists.at, &mut hypotheses);
     } else {
-        hypotheses(map, tree)
-    };
-    test_all(robot, map, tree, e, &hypotheses, 0, prune)
+        hypotheses_into(map, tree, &mut hypotheses);
+    }
+    let paths = (&mut lists.path, &mut lists.degrees);
+    let pose = test_all(robot, map, (tree, paths), e, &hypotheses, 0, prune);
+    lists.hypotheses = hypotheses;
+    pose
 }
 
 /// Tests `hypotheses` in order by walks home (along `tree`), the robot at
 /// v_u with its door 0 entry-relative door `turn`, then augments S.
-pub(super) fn test_all(
+fn test_all(
     robot: &mut Robot,
     map: &mut Map,
-    tree: &mut Tree,
+    (tree, (path, degrees)): (&mut Tree, (&mut Vec<u32>, &mut Vec<usize>)),
     e: Half,
     hypotheses: &[Half],
     turn: usize,
@@ -124,10 +140,12 @@ pub(super) fn test_all(
     // comes back by the first door of the last test path, not by e.
     let mut turn = turn;
     for (k, h) in hypotheses.iter().enumerate() {
-        let path = test_path(map, tree, *h);
+        test_path_into(map, tree, *h, path);
         robot.test(k as u32 + 1, of, *h, || path.clone())?;
-        let degrees = prune.then(|| path_degrees(map, tree, h.v as usize));
-        let walk = walk(robot, &path, turn, degrees.as_deref())?;
+        if prune {
+            path_degrees_into(map, tree, h.v as usize, degrees);
+        }
+        let walk = walk(robot, path, turn, prune.then_some(&degrees[..]))?;
         match walk.verdict {
             Ok(()) => {
                 robot.note(Event::Confirm)?;
@@ -170,30 +188,27 @@ pub(super) fn test_all(
 /// U (which no longer holds e) ordered by test path length, then map ids,
 /// `tree` grown whole first.
 pub(super) fn hypotheses(map: &Map, tree: &mut Tree) -> Vec<Half> {
+    let mut u = Vec::new();
+    hypotheses_into(map, tree, &mut u);
+    u
+}
+
+/// [`hypotheses`] into `u`.
+fn hypotheses_into(map: &Map, tree: &mut Tree, u: &mut Vec<Half>) {
     tree.grow(map, |_, _| false);
-    let mut u: Vec<Half> = map.u().collect();
+    u.clear();
+    u.extend(map.u());
     // `u()` is already in map-id order and the sort is stable.
     u.sort_by_key(|h| tree.depth(h.v as usize));
-    u
 }
 
 /// The hypotheses whose v'_k has degree `d`, in the order of [`hypotheses`]
-/// (the others are what the degree rule drops), with `tree` holding the
-/// tree rooted at v0 as far as their test paths need. U is listed from the
-/// vertices with an open door, an index, not from S, and the tree stops
-/// growing once it has reached them all (with none, it is not grown): an
-/// augmentation then costs what its hypotheses need, not O(|S|).
-pub(super) fn hypotheses_of_degree(map: &Map, tree: &mut Tree, d: usize) -> Vec<Half> {
-    let (mut at, mut u) = (
-        Vec::with_capacity(map.vertices_with_open().len()),
-        Vec::new(),
-    );
-    hypotheses_of_degree_into(map, tree, d, &mut at, &mut u);
-    u
-}
-
-/// [`hypotheses_of_degree`] into `u`, with `at` for room: a robot that asks
-/// on every exploration keeps both.
+/// (the others are what the degree rule drops), into `u`, with `tree`
+/// holding the tree rooted at v0 as far as their test paths need and `at`
+/// for room (a robot asks on every exploration, so it keeps both). U is
+/// listed from the vertices with an open door, an index, not from S, and the
+/// tree stops growing once it has reached them all (with none, it is not
+/// grown): an augmentation then costs what its hypotheses need, not O(|S|).
 pub(super) fn hypotheses_of_degree_into(
     map: &Map,
     tree: &mut Tree,
@@ -268,14 +283,14 @@ pub(super) fn test_path_into(map: &Map, tree: &Tree, h: Half, path: &mut Vec<u32
     path.push(entered as u32);
 }
 
-/// The degree S gives each vertex of the test path from v'_k, v0 last.
-pub(super) fn path_degrees(map: &Map, tree: &Tree, from: usize) -> Vec<usize> {
-    let mut degrees = Vec::with_capacity(tree.depth(from).map_or(0, |d| d as usize) + 1);
+/// The degree S gives each vertex of the test path from v'_k, v0 last,
+/// into `degrees`.
+fn path_degrees_into(map: &Map, tree: &Tree, from: usize, degrees: &mut Vec<usize>) {
+    degrees.clear();
     degrees.push(map.degree(from));
     tree.up_from(map, from, |_, arrival| {
         degrees.push(map.degree(arrival.v as usize))
     });
-    degrees
 }
 
 /// What walking a test path did.

@@ -42,18 +42,12 @@ pub struct Map<S: Storage = Plain> {
     /// Every door of S in one table, vertex after vertex: a new vertex costs
     /// no allocation of its own (the knotted runs add one per crossing).
     doors: S::Table<Door>,
-    /// Vertex v's doors are `doors[first[v]..first[v + 1]]`.
-    first: S::Table<u32>,
-    /// Per vertex, its first door in U (its degree when none is): every
-    /// door before it is explored or taken. A hub's open doors are then
-    /// found without passing its explored ones, so a crossing costs the
-    /// same at any degree.
-    first_open: S::Table<u32>,
-    /// The vertices with a door in U, in no particular order, and each
-    /// vertex's place in that list (`u32::MAX`: not in it). Candidates are
-    /// listed from it, not found by scanning S.
+    /// One record per vertex: where its doors are, and its indexes.
+    rows: S::Table<Row>,
+    /// The vertices with a door in U, in no particular order (each one's
+    /// place in it is its `Row::slot`). Candidates are listed from it, not
+    /// found by scanning S.
     with_open: S::Table<u32>,
-    slot: S::Table<u32>,
     open: usize,
     edges: usize,
     /// With `edits`, the edition of S: it changes whenever an edge joins S,
@@ -63,11 +57,47 @@ pub struct Map<S: Storage = Plain> {
     edits: u64,
 }
 
+/// A map vertex: its doors, its first door in U, its place in the list of
+/// vertices with one. One record, so that a new vertex is one push and a
+/// vertex's doors are one read (the knotted runs add a vertex every other
+/// crossing; the searches read a vertex's doors at every step).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Row {
+    /// Vertex v's doors are `doors[start..end]`.
+    start: u32,
+    end: u32,
+    /// Its first door in U (its degree when none is): every door before it
+    /// is explored or taken. A hub's open doors are then found without
+    /// passing its explored ones, so a crossing costs the same at any
+    /// degree.
+    first_open: u32,
+    /// Its place in `with_open` (`u32::MAX`: not in it).
+    slot: u32,
+}
+
+impl Row {
+    #[inline]
+    fn degree(&self) -> u32 {
+        self.end - self.start
+    }
+
+    #[inline]
+    fn doors(&self) -> std::ops::Range<usize> {
+        self.start as usize..self.end as usize
+    }
+}
+
 /// Two maps are equal when they hold the same doors: the order of the
 /// index `with_open` depends on the history, not on S and U.
 impl<S: Storage, T: Storage> PartialEq<Map<T>> for Map<S> {
     fn eq(&self, other: &Map<T>) -> bool {
-        self.doors.iter().eq(other.doors.iter()) && self.first.iter().eq(other.first.iter())
+        let places = |r: &Row| (r.start, r.end);
+        self.doors.iter().eq(other.doors.iter())
+            && self
+                .rows
+                .iter()
+                .map(places)
+                .eq(other.rows.iter().map(places))
     }
 }
 
@@ -78,7 +108,8 @@ impl Map {
     /// the searches read.
     #[inline]
     pub fn doors_of(&self, v: usize) -> &[Door] {
-        &self.doors[self.first[v] as usize..self.first[v + 1] as usize]
+        let row = self.rows[v];
+        &self.doors[row.doors()]
     }
 }
 
@@ -92,27 +123,25 @@ impl<S: Storage> Map<S> {
         // not spend its time growing tables (a tenth of a knotted run on a
         // 20 × 20 lattice went to reallocation). The robot cannot know the
         // world's size: this is a guess, not a reading of it.
-        let one = |v: u32| {
-            let mut table = S::Table::<u32>::with_capacity(ROOM);
-            table.push(v);
-            table
-        };
-        let mut first = one(0);
-        first.push(degree as u32);
+        let mut rows = S::Table::with_capacity(ROOM);
+        rows.push(Row {
+            start: 0,
+            end: degree as u32,
+            first_open: 0,
+            slot: if degree > 0 { 0 } else { u32::MAX },
+        });
+        let mut with_open = S::Table::with_capacity(ROOM);
+        if degree > 0 {
+            with_open.push(0);
+        }
         let mut doors = S::Table::with_capacity(4 * ROOM);
         for _ in 0..degree {
             doors.push(Door::Open);
         }
         Map {
             doors,
-            first,
-            first_open: one(0),
-            with_open: if degree > 0 {
-                one(0)
-            } else {
-                Default::default()
-            },
-            slot: one(if degree > 0 { 0 } else { u32::MAX }),
+            rows,
+            with_open,
             open: degree,
             edges: 0,
             identity: Identity::fresh(),
@@ -123,11 +152,7 @@ impl<S: Storage> Map<S> {
     /// What a clone copies, and what the tables have parted from their
     /// clones ([`crate::store::Table::footprint`]).
     pub fn footprint(&self) -> Footprint {
-        self.doors.footprint()
-            + self.first.footprint()
-            + self.first_open.footprint()
-            + self.with_open.footprint()
-            + self.slot.footprint()
+        self.doors.footprint() + self.rows.footprint() + self.with_open.footprint()
     }
 
     /// Which S this is: two maps of one edition hold the same edges.
@@ -137,7 +162,7 @@ impl<S: Storage> Map<S> {
 
     /// |S| vertices.
     pub fn n(&self) -> usize {
-        self.first.len() - 1
+        self.rows.len()
     }
 
     /// Explored edges of S.
@@ -147,7 +172,7 @@ impl<S: Storage> Map<S> {
 
     #[inline]
     pub fn degree(&self, v: usize) -> usize {
-        (self.first[v + 1] - self.first[v]) as usize
+        self.rows[v].degree() as usize
     }
 
     #[inline]
@@ -181,9 +206,10 @@ impl<S: Storage> Map<S> {
 
     #[inline]
     pub fn open_doors(&self, v: usize) -> impl Iterator<Item = usize> + '_ {
-        let from = self.first_open[v] as usize;
+        let row = self.rows[v];
+        let from = row.first_open as usize;
         self.doors
-            .range(self.first[v] as usize + from..self.first[v + 1] as usize)
+            .range(row.start as usize + from..row.end as usize)
             .enumerate()
             .filter(|(_, d)| **d == Door::Open)
             .map(move |(i, _)| from + i)
@@ -192,26 +218,28 @@ impl<S: Storage> Map<S> {
     /// The lowest door of v in U: `open_doors(v).next()`, read off the index.
     #[inline]
     pub fn first_open(&self, v: usize) -> Option<usize> {
-        let door = self.first_open[v] as usize;
-        (door < self.degree(v)).then_some(door)
+        let row = self.rows[v];
+        (row.first_open < row.degree()).then_some(row.first_open as usize)
     }
 
     #[inline]
     pub fn has_open(&self, v: usize) -> bool {
-        (self.first_open[v] as usize) < self.degree(v)
+        let row = self.rows[v];
+        row.first_open < row.degree()
     }
 
     /// Keeps `first_open[v]` true after door `door` of v left U.
     #[inline]
     fn closed(&mut self, v: usize, door: usize) {
-        if self.first_open[v] as usize == door {
-            let degree = self.degree(v);
+        let row = self.rows[v];
+        if row.first_open as usize == door {
+            let degree = row.degree() as usize;
             let next = self
                 .doors
-                .range(self.first[v] as usize + door..self.first[v + 1] as usize)
+                .range(row.start as usize + door..row.end as usize)
                 .position(|d| *d == Door::Open)
                 .map_or(degree, |k| door + k);
-            self.first_open[v] = next as u32;
+            self.rows[v].first_open = next as u32;
             if next == degree {
                 self.leave_open_list(v);
             }
@@ -219,20 +247,20 @@ impl<S: Storage> Map<S> {
     }
 
     fn leave_open_list(&mut self, v: usize) {
-        let at = self.slot[v];
+        let at = self.rows[v].slot;
         if at == u32::MAX {
             return;
         }
         self.with_open.swap_remove(at as usize);
         if let Some(&moved) = self.with_open.get(at as usize) {
-            self.slot[moved as usize] = at;
+            self.rows[moved as usize].slot = at;
         }
-        self.slot[v] = u32::MAX;
+        self.rows[v].slot = u32::MAX;
     }
 
     fn join_open_list(&mut self, v: usize) {
-        if self.slot[v] == u32::MAX {
-            self.slot[v] = self.with_open.len() as u32;
+        if self.rows[v].slot == u32::MAX {
+            self.rows[v].slot = self.with_open.len() as u32;
             self.with_open.push(v as u32);
         }
     }
@@ -261,7 +289,7 @@ impl<S: Storage> Map<S> {
         self.doors[i] = Door::Open;
         self.open += 1;
         let v = e.v as usize;
-        self.first_open[v] = self.first_open[v].min(e.door);
+        self.rows[v].first_open = self.rows[v].first_open.min(e.door);
         self.join_open_list(v);
     }
 
@@ -293,12 +321,16 @@ impl<S: Storage> Map<S> {
         // Door 0 is written explored and the rest open, rather than all
         // open and then closed: the knotted runs add a vertex every other
         // crossing.
+        let start = self.doors.len() as u32;
         self.doors.push(Door::To(e));
         self.doors.resize(self.doors.len() + degree - 1, Door::Open);
-        self.first.push(self.doors.len() as u32);
         // Door 1 is the first open one; with one door, 1 = degree says none is.
-        self.first_open.push(1);
-        self.slot.push(u32::MAX);
+        self.rows.push(Row {
+            start,
+            end: self.doors.len() as u32,
+            first_open: 1,
+            slot: u32::MAX,
+        });
         if degree > 1 {
             self.join_open_list(v);
         }
@@ -325,16 +357,15 @@ impl<S: Storage> Map<S> {
     pub fn from_doors(doors: &[Vec<Option<Half>>]) -> Map<S> {
         let mut map: Map<S> = Map {
             doors: Default::default(),
-            first: Table::filled(0, 1),
-            first_open: Default::default(),
+            rows: Default::default(),
             with_open: Default::default(),
-            slot: Default::default(),
             open: 0,
             edges: 0,
             identity: Identity::fresh(),
             edits: 0,
         };
         for (v, vertex) in doors.iter().enumerate() {
+            let start = map.doors.len() as u32;
             let mut first_open = vertex.len();
             for (i, d) in vertex.iter().enumerate() {
                 map.doors.push(match d {
@@ -346,9 +377,12 @@ impl<S: Storage> Map<S> {
                     }
                 });
             }
-            map.first.push(map.doors.len() as u32);
-            map.first_open.push(first_open as u32);
-            map.slot.push(u32::MAX);
+            map.rows.push(Row {
+                start,
+                end: map.doors.len() as u32,
+                first_open: first_open as u32,
+                slot: u32::MAX,
+            });
             if first_open < vertex.len() {
                 map.join_open_list(v);
             }
@@ -364,8 +398,8 @@ impl<S: Storage> Map<S> {
 
     /// The doors of map vertex `v`, in increasing order.
     pub fn doors(&self, v: usize) -> impl DoubleEndedIterator<Item = &Door> + Clone + '_ {
-        self.doors
-            .range(self.first[v] as usize..self.first[v + 1] as usize)
+        let row = self.rows[v];
+        self.doors.range(row.doors())
     }
 
     /// S as a plain rotation system for drawing (`crate::layout::map`): a
@@ -385,11 +419,9 @@ impl<S: Storage> Map<S> {
 
     #[inline]
     fn index(&self, h: Half) -> usize {
-        assert!(
-            (h.door as usize) < self.degree(h.v as usize),
-            "{h} is not a door of S"
-        );
-        self.first[h.v as usize] as usize + h.door as usize
+        let row = self.rows[h.v as usize];
+        assert!(h.door < row.degree(), "{h} is not a door of S");
+        (row.start + h.door) as usize
     }
 }
 
