@@ -73,8 +73,7 @@ impl<'a> Marginal<'a> {
         }
     }
 
-    /// One sample: (ns per crossing, ns per hypothesis).
-    fn sample(&self) -> (f64, f64) {
+    fn sample(&self) -> Sample {
         let timed = |cap: u64| {
             let t = Instant::now();
             let out = clew::run::run(self.world, self.choice, Some(cap), &mut NullSink);
@@ -87,11 +86,17 @@ impl<'a> Marginal<'a> {
         let (t0, x0, h0) = timed(self.crossings / 2);
         let (t1, x1, h1) = timed(self.crossings.saturating_sub(1));
         let dt = (t1 - t0).max(0.0);
-        (
-            dt / (x1.saturating_sub(x0)).max(1) as f64,
-            dt / (h1.saturating_sub(h0)).max(1) as f64,
-        )
+        Sample {
+            crossing: dt / (x1.saturating_sub(x0)).max(1) as f64,
+            hypothesis: dt / (h1.saturating_sub(h0)).max(1) as f64,
+        }
     }
+}
+
+/// One repetition's marginal cost, in ns.
+struct Sample {
+    crossing: f64,
+    hypothesis: f64,
 }
 
 fn degree() {
@@ -130,14 +135,14 @@ fn degree() {
         // The two worlds are sampled back to back and each repetition gives
         // its own ratio, so that a change in the machine's load between
         // them moves one repetition, not the median.
-        let samples: Vec<((f64, f64), (f64, f64))> = (0..reps())
+        let samples: Vec<(Sample, Sample)> = (0..reps())
             .map(|_| (on_lattice.sample(), on_star.sample()))
             .collect();
-        let of =
-            |pick: fn(&((f64, f64), (f64, f64))) -> f64| median(samples.iter().map(pick).collect());
-        let (l, lh) = (of(|s| s.0.0), of(|s| s.0.1));
-        let (s, sh) = (of(|s| s.1.0), of(|s| s.1.1));
-        let (ratio, h_ratio) = (of(|s| s.1.0 / s.0.0), of(|s| s.1.1 / s.0.1));
+        let of = |pick: fn(&(Sample, Sample)) -> f64| median(samples.iter().map(pick).collect());
+        let (l, lh) = (of(|s| s.0.crossing), of(|s| s.0.hypothesis));
+        let (s, sh) = (of(|s| s.1.crossing), of(|s| s.1.hypothesis));
+        let ratio = of(|(l, s)| s.crossing / l.crossing);
+        let h_ratio = of(|(l, s)| s.hypothesis / l.hypothesis);
         let (sx, lhyp, shyp) = (on_star.crossings, on_lattice.hypotheses, on_star.hypotheses);
         let per_h = |ns: f64, h: u64| {
             if h == 0 {
