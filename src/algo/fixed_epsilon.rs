@@ -26,13 +26,11 @@
 //! - A world of one vertex and no edge has no door to point the string at:
 //!   U is empty from the start, so nothing is tied and the run is done.
 
-use super::nav::{Plan, greedy_with, wrap};
-use super::search::Search;
+use super::nav::{greedy_with, wrap};
 use super::tree::Tree;
 use super::{Map, Params, Pose};
 use crate::body::{Halt, Robot};
 use crate::event::{Case, Event, Half, Intent};
-use std::cell::RefCell;
 
 pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
     run_with(robot, false)
@@ -44,10 +42,9 @@ pub(super) fn run_with(robot: &mut Robot, prune: bool) -> Result<Map, Halt> {
     if robot.degree() > 0 {
         robot.tie(Some(0))?;
     }
-    let tree = RefCell::new(Tree::new());
     let mut lists = Lists::default();
-    greedy_with(robot, map, &mut FromV0(&tree), |robot, map, e| {
-        validate(robot, map, (&mut tree.borrow_mut(), &mut lists), e, prune)
+    greedy_with(robot, map, &mut Tree::new(), |robot, map, tree, e| {
+        validate(robot, map, (tree, &mut lists), e, prune)
     })
 }
 
@@ -60,43 +57,6 @@ struct Lists {
     hypotheses: Vec<Half>,
     path: Vec<u32>,
     degrees: Vec<usize>,
-}
-
-/// GREEDY planned from v0, where a loop leaves the robot, off the tree its
-/// test paths run along (a search from v0 would pass most of S), and from
-/// elsewhere by a search from where it stands.
-pub(super) struct FromV0<'t>(pub &'t RefCell<Tree>);
-
-impl Plan for FromV0<'_> {
-    fn closest(
-        &mut self,
-        search: &mut Search,
-        map: &Map,
-        from: usize,
-        skip: &[Half],
-    ) -> Option<Half> {
-        if from == 0 && skip.is_empty() {
-            self.0.borrow_mut().nearest_open(map)
-        } else {
-            search.closest_open_but(map, from, skip)
-        }
-    }
-
-    fn go_to(
-        &mut self,
-        search: &mut Search,
-        robot: &mut Robot,
-        map: &Map,
-        pose: &mut Pose,
-        to: usize,
-    ) -> Result<(), Halt> {
-        if pose.at != 0 || to == 0 {
-            return search.go_to(robot, map, pose, to, Intent::Travel);
-        }
-        let mut tree = self.0.borrow_mut();
-        let path = tree.path_from_v0(map, to);
-        pose.walk(robot, map, path, Intent::Travel)
-    }
 }
 
 /// At v_u, just entered by e: tests the hypotheses in order, then augments S.

@@ -31,24 +31,22 @@
 //!   a consistent probe is not a proof, only the string at v0 is. The last
 //!   one standing is confirmed only by reaching v0 the way it says.
 
-use super::fixed_epsilon::{FromV0, hypotheses_of_degree_into, retrace, test_path_into};
+use super::fixed_epsilon::{hypotheses_of_degree_into, retrace, test_path_into};
 use super::map::Door;
 use super::nav::{greedy_with, wrap};
 use super::tree::Tree;
 use super::{Map, Params, Pose};
 use crate::body::{Halt, Robot};
 use crate::event::{Case, Event, Half, Intent};
-use std::cell::RefCell;
 
 pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
     let map = Map::new(robot.degree());
     if robot.degree() > 0 {
         robot.tie(Some(0))?;
     }
-    let tree = RefCell::new(Tree::new());
     let mut room = Room::default();
-    greedy_with(robot, map, &mut FromV0(&tree), |robot, map, e| {
-        validate(robot, map, (&mut tree.borrow_mut(), &mut room), e)
+    greedy_with(robot, map, &mut Tree::new(), |robot, map, tree, e| {
+        validate(robot, map, (tree, &mut room), e)
     })
 }
 

@@ -118,7 +118,10 @@ pub(super) fn greedy<A: Into<Arrival>>(
     map: Map,
     arrive: impl FnMut(&mut Robot, &mut Map, Half) -> Result<A, Halt>,
 ) -> Result<Map, Halt> {
-    greedy_with(robot, map, &mut BySearch, arrive)
+    let mut arrive = arrive;
+    greedy_with(robot, map, &mut BySearch, |robot, map, _, e| {
+        arrive(robot, map, e)
+    })
 }
 
 /// How GREEDY finds the closest edge of U and travels to it. A robot that
@@ -163,14 +166,15 @@ impl Plan for BySearch {
     }
 }
 
-/// [`greedy`], planned by `plan`.
-pub(super) fn greedy_with<A: Into<Arrival>>(
+/// [`greedy`], planned by `plan`, which `arrive` is handed too: the plan
+/// of the ε robots is the tree their test paths run along.
+pub(super) fn greedy_with<P: Plan, A: Into<Arrival>>(
     robot: &mut Robot,
     map: Map,
-    plan: &mut impl Plan,
-    mut arrive: impl FnMut(&mut Robot, &mut Map, Half) -> Result<A, Halt>,
+    plan: &mut P,
+    mut arrive: impl FnMut(&mut Robot, &mut Map, &mut P, Half) -> Result<A, Halt>,
 ) -> Result<Map, Halt> {
-    let arrive = |robot: &mut Robot, map: &mut Map, e, _| arrive(robot, map, e);
+    let arrive = |robot: &mut Robot, map: &mut Map, plan: &mut P, e, _| arrive(robot, map, plan, e);
     match explore_from(robot, map, Pose::start(), 0, plan, arrive)? {
         Explored::Done(map) => Ok(map),
         Explored::Stuck { map, .. } => Err(stuck(&map)),
@@ -203,6 +207,9 @@ pub(super) fn greedy_or_stuck<A: Into<Arrival>>(
     map: Map,
     arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
 ) -> Result<Explored, Halt> {
+    let mut arrive = arrive;
+    let arrive =
+        |robot: &mut Robot, map: &mut Map, _: &mut BySearch, e, level| arrive(robot, map, e, level);
     explore_from(robot, map, Pose::start(), 1, &mut BySearch, arrive)
 }
 
@@ -218,6 +225,9 @@ pub(super) fn greedy_thorough_from<A: Into<Arrival>>(
     pose: Pose,
     arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
 ) -> Result<Map, Halt> {
+    let mut arrive = arrive;
+    let arrive =
+        |robot: &mut Robot, map: &mut Map, _: &mut BySearch, e, level| arrive(robot, map, e, level);
     match explore_from(robot, map, pose, DEEPEST, &mut BySearch, arrive)? {
         Explored::Done(map) => Ok(map),
         Explored::Stuck { map, .. } => Err(stuck(&map)),
@@ -229,13 +239,13 @@ pub(super) const DEEPEST: u8 = 2;
 
 /// The loop of GREEDY; levels of effort above 0, up to `deepest`, only
 /// for a robot that can do more when asked to.
-fn explore_from<A: Into<Arrival>>(
+fn explore_from<P: Plan, A: Into<Arrival>>(
     robot: &mut Robot,
     mut map: Map,
     mut pose: Pose,
     deepest: u8,
-    plan: &mut impl Plan,
-    mut arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
+    plan: &mut P,
+    mut arrive: impl FnMut(&mut Robot, &mut Map, &mut P, Half, u8) -> Result<A, Halt>,
 ) -> Result<Explored, Halt> {
     let mut search = Search::new();
     let (mut deferred, mut thorough) = (Vec::new(), 0u8);
@@ -253,7 +263,7 @@ fn explore_from<A: Into<Arrival>>(
         robot.note(Event::Explore { e })?;
         plan.go_to(&mut search, robot, &map, &mut pose, e.v as usize)?;
         pose.explore(robot, &map, e.door as usize)?;
-        match arrive(robot, &mut map, e, thorough)?.into() {
+        match arrive(robot, &mut map, plan, e, thorough)?.into() {
             Arrival::Known(p) => {
                 pose = p;
                 deferred.clear();

@@ -19,8 +19,10 @@
 //! equal to a fresh search after random augmentations.
 
 use super::map::{Door, Map};
-use super::search::{climb, read_path};
-use crate::event::Half;
+use super::nav::{Plan, Pose};
+use super::search::{Search, climb, read_path};
+use crate::body::{Halt, Robot};
+use crate::event::{Half, Intent};
 
 /// Not reached (a queue position no vertex has).
 const UNREACHED: u32 = u32::MAX;
@@ -229,6 +231,40 @@ impl Tree {
             "path: the tree has not reached v{from}"
         );
         climb(map, from, 0, |v| self.nodes[v].up, each);
+    }
+}
+
+/// GREEDY planned from v0, where a loop leaves an ε robot, off this tree
+/// (a search from v0 would pass most of S), and from elsewhere by a search
+/// from where the robot stands.
+impl Plan for Tree {
+    fn closest(
+        &mut self,
+        search: &mut Search,
+        map: &Map,
+        from: usize,
+        skip: &[Half],
+    ) -> Option<Half> {
+        if from == 0 && skip.is_empty() {
+            self.nearest_open(map)
+        } else {
+            search.closest_open_but(map, from, skip)
+        }
+    }
+
+    fn go_to(
+        &mut self,
+        search: &mut Search,
+        robot: &mut Robot,
+        map: &Map,
+        pose: &mut Pose,
+        to: usize,
+    ) -> Result<(), Halt> {
+        if pose.at != 0 || to == 0 {
+            return search.go_to(robot, map, pose, to, Intent::Travel);
+        }
+        let path = self.path_from_v0(map, to);
+        pose.walk(robot, map, path, Intent::Travel)
     }
 }
 
