@@ -100,11 +100,8 @@ fn test_all(
     // comes back by the first door of the last test path, not by e.
     let mut turn = turn;
     for (k, h) in hypotheses.iter().enumerate() {
-        test_path_into(map, tree, *h, path);
+        test_path_into(map, tree, *h, path, prune.then_some(&mut *degrees));
         robot.test(k as u32 + 1, of, *h, || path.clone())?;
-        if prune {
-            path_degrees_into(map, tree, h.v as usize, degrees);
-        }
         let walk = walk(robot, path, turn, prune.then_some(&degrees[..]))?;
         match walk.verdict {
             Ok(()) => {
@@ -225,32 +222,37 @@ pub(super) fn hypotheses_of_degree_into(
 /// the map door (d(v0) - s) mod d(v0): the test passes iff that equals t.
 pub(super) fn test_path(map: &Map, tree: &Tree, h: Half) -> Vec<u32> {
     let mut path = Vec::new();
-    test_path_into(map, tree, h, &mut path);
+    test_path_into(map, tree, h, &mut path, None);
     path
 }
 
-/// [`test_path`] into `path`.
-pub(super) fn test_path_into(map: &Map, tree: &Tree, h: Half, path: &mut Vec<u32>) {
+/// [`test_path`] into `path`; with `degrees`, also the degree S gives each
+/// vertex of the path, v'_k first and v0 last (what `fixed-epsilon+` checks
+/// on the way), read on the same walk up the tree.
+pub(super) fn test_path_into(
+    map: &Map,
+    tree: &Tree,
+    h: Half,
+    path: &mut Vec<u32>,
+    mut degrees: Option<&mut Vec<usize>>,
+) {
     let from = h.v as usize;
     let mut entered = h.door as usize;
     path.clear();
     path.reserve(tree.depth(from).map_or(0, |d| d as usize) + 1);
+    if let Some(degrees) = degrees.as_deref_mut() {
+        degrees.clear();
+        degrees.push(map.degree(from));
+    }
     tree.up_from(map, from, |step, arrival| {
         let d = map.degree(step.v as usize);
         path.push(wrap(step.door as usize + d - entered, d) as u32);
         entered = arrival.door as usize;
+        if let Some(degrees) = degrees.as_deref_mut() {
+            degrees.push(map.degree(arrival.v as usize));
+        }
     });
     path.push(entered as u32);
-}
-
-/// The degree S gives each vertex of the test path from v'_k, v0 last,
-/// into `degrees`.
-fn path_degrees_into(map: &Map, tree: &Tree, from: usize, degrees: &mut Vec<usize>) {
-    degrees.clear();
-    degrees.push(map.degree(from));
-    tree.up_from(map, from, |_, arrival| {
-        degrees.push(map.degree(arrival.v as usize))
-    });
 }
 
 /// What walking a test path did.

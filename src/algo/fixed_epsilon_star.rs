@@ -106,7 +106,7 @@ fn validate(
     while let Some(&h) = open.first() {
         k += 1;
         let path = &mut room.path;
-        test_path_into(map, tree, h, path);
+        test_path_into(map, tree, h, path, None);
         robot.test(k, k + open.len() as u32 - 1, h, || path.clone())?;
         let lists = (&mut room.states, &mut room.taken);
         if walk_home(robot, map, (open, lists), path, turn)? {

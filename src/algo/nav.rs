@@ -35,7 +35,11 @@ impl Pose {
 
     /// The relative door of map door `door` here.
     pub fn relative(&self, map: &Map, door: usize) -> usize {
-        let d = map.degree(self.at);
+        self.relative_of(door, map.degree(self.at))
+    }
+
+    /// [`Pose::relative`], this vertex having `d` doors.
+    fn relative_of(&self, door: usize, d: usize) -> usize {
         wrap(door + d - self.ref_door, d)
     }
 
@@ -58,8 +62,7 @@ impl Pose {
             let h = Half::new(self.at, door);
             return Err(Halt::Misuse(format!("cross: {h} is not explored")));
         };
-        let d = doors.len();
-        robot.go(wrap(door + d - self.ref_door, d), intent)?;
+        robot.go(self.relative_of(door, doors.len()), intent)?;
         *self = Pose {
             at: to.v as usize,
             ref_door: to.door as usize,
