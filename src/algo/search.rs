@@ -1,8 +1,8 @@
 //! Every breadth-first search of S, in one place: the order rules of
 //! MODEL.md §5 (vertices in queue order, doors in increasing order, the first
-//! discovery sets a vertex's parent and parent edge) live in [`Search::grow`],
-//! and in [`super::tree::Tree`] only for the one search that is kept across
-//! augmentations (its proptest holds it equal to a search here).
+//! discovery sets a vertex's parent and parent edge) live in
+//! [`breadth_first`], which serves the searches here ([`Search::grow`]) and
+//! the one search kept across augmentations ([`super::tree::Tree`]).
 //!
 //! The searches stop as soon as they know the answer and keep their tables
 //! between calls, so a move near the robot costs a few vertices, not |S|:
@@ -53,8 +53,6 @@ impl Search {
         let stamp = self.stamp;
         self.root = root;
         self.edition = map.edition();
-        // Local handles, so that a push onto the queue does not make the
-        // records' table be looked up again at every door.
         let (records, queue) = (&mut self.seen[..], &mut self.queue);
         queue.clear();
         queue.push(root as u32);
@@ -63,27 +61,8 @@ impl Search {
             dist: 0,
             up: 0,
         };
-        let mut next = 0;
-        while let Some(&v) = queue.get(next) {
-            next += 1;
-            let dist = records[v as usize].dist + 1;
-            for door in map.doors_of(v as usize) {
-                if let Door::To(t) = *door {
-                    let seen = &mut records[t.v as usize];
-                    if seen.mark != stamp {
-                        *seen = Seen {
-                            mark: stamp,
-                            dist,
-                            up: t.door,
-                        };
-                        queue.push(t.v);
-                        if stop(t.v as usize, dist) {
-                            return;
-                        }
-                    }
-                }
-            }
-        }
+        let mut marks = Stamped { records, stamp };
+        breadth_first(map, &mut marks, queue, &mut (0, 0), &mut stop);
     }
 
     /// A stamp no mark holds yet.
@@ -214,6 +193,86 @@ impl Search {
         let path = self.path(map, pose.at, to);
         pose.walk(robot, map, path, intent)
     }
+}
+
+/// What a breadth-first search knows of the vertices it has discovered.
+pub(super) trait Marks {
+    /// The distance from the root of a discovered vertex.
+    fn dist(&self, v: usize) -> u32;
+    /// Discovers `v` (at `dist`, its parent by its door `up`, queue position
+    /// `pos`) unless it is already: whether it was new.
+    fn discover(&mut self, v: usize, dist: u32, up: u32, pos: u32) -> bool;
+    /// The search starts reading the doors of the next vertex of the queue,
+    /// `queue_len` vertices discovered so far.
+    fn begin(&mut self, _queue_len: usize) {}
+}
+
+/// A search's records, marked by its stamp.
+struct Stamped<'a> {
+    records: &'a mut [Seen],
+    stamp: u32,
+}
+
+impl Marks for Stamped<'_> {
+    #[inline]
+    fn dist(&self, v: usize) -> u32 {
+        self.records[v].dist
+    }
+
+    #[inline]
+    fn discover(&mut self, v: usize, dist: u32, up: u32, _: u32) -> bool {
+        let seen = &mut self.records[v];
+        if seen.mark == self.stamp {
+            return false;
+        }
+        *seen = Seen {
+            mark: self.stamp,
+            dist,
+            up,
+        };
+        true
+    }
+}
+
+/// The breadth-first loop of MODEL.md §5: vertices in queue order, each
+/// one's doors in increasing order, a vertex's parent the first to discover
+/// it. Goes on from `at` (queue position, next door) with the discovered
+/// vertices in `queue`, calling `stop(w, dist)` on each newly discovered
+/// vertex; a true answer ends it there, with `at` where it would go on.
+/// Returns whether `stop` ended it.
+#[inline]
+pub(super) fn breadth_first(
+    map: &Map,
+    marks: &mut impl Marks,
+    queue: &mut Vec<u32>,
+    at: &mut (usize, usize),
+    stop: &mut impl FnMut(usize, u32) -> bool,
+) -> bool {
+    // Local copies, so that the loop keeps them in registers.
+    let (mut next, mut door) = *at;
+    let mut stopped = false;
+    'search: while let Some(&v) = queue.get(next) {
+        let doors = map.doors_of(v as usize);
+        if door == 0 {
+            marks.begin(queue.len());
+        }
+        let dist = marks.dist(v as usize) + 1;
+        while let Some(&d) = doors.get(door) {
+            door += 1;
+            if let Door::To(t) = d
+                && marks.discover(t.v as usize, dist, t.door, queue.len() as u32)
+            {
+                queue.push(t.v);
+                if stop(t.v as usize, dist) {
+                    stopped = true;
+                    break 'search;
+                }
+            }
+        }
+        (next, door) = (next + 1, 0);
+    }
+    *at = (next, door);
+    stopped
 }
 
 /// The shortest S-path from `from` to `to` (not `from`) into `path`, read

@@ -18,9 +18,9 @@
 //! the tree starts again from v0: slower, never wrong. A proptest holds it
 //! equal to a fresh search after random augmentations.
 
-use super::map::{Door, Map};
+use super::map::Map;
 use super::nav::{Plan, Pose};
-use super::search::{Search, climb, read_path};
+use super::search::{Marks, Search, breadth_first, climb, read_path};
 use crate::body::{Halt, Robot};
 use crate::event::{Half, Intent};
 
@@ -52,6 +52,35 @@ struct Node {
     dist: u32,
     up: u32,
     pos: u32,
+}
+
+/// The tree's nodes, with the log of where each vertex's doors were begun
+/// that an augmentation undoes the search back to.
+struct Logged<'a> {
+    nodes: &'a mut [Node],
+    begun: &'a mut Vec<u32>,
+}
+
+impl Marks for Logged<'_> {
+    #[inline]
+    fn dist(&self, v: usize) -> u32 {
+        self.nodes[v].dist
+    }
+
+    #[inline]
+    fn discover(&mut self, v: usize, dist: u32, up: u32, pos: u32) -> bool {
+        let node = &mut self.nodes[v];
+        if node.pos != UNREACHED {
+            return false;
+        }
+        *node = Node { dist, up, pos };
+        true
+    }
+
+    #[inline]
+    fn begin(&mut self, queue_len: usize) {
+        self.begun.push(queue_len as u32);
+    }
 }
 
 /// The depth of `v`, if reached.
@@ -138,37 +167,13 @@ impl Tree {
     /// now, in discovery order; true ends the growth there (it resumes there
     /// next time). Vertices reached before are not announced again.
     pub fn grow(&mut self, map: &Map, mut stop: impl FnMut(usize, u32) -> bool) {
-        // Local handles, as in `Search::grow`; the place reached is written
-        // back however the growth ends.
-        let (nodes, queue, begun) = (&mut self.nodes[..], &mut self.queue, &mut self.begun);
-        let (mut next, mut at) = (self.next, self.door);
-        'grow: {
-            while let Some(&v) = queue.get(next) {
-                let doors = map.doors_of(v as usize);
-                if at == 0 {
-                    begun.push(queue.len() as u32);
-                }
-                let dist = nodes[v as usize].dist + 1;
-                while let Some(&door) = doors.get(at) {
-                    at += 1;
-                    if let Door::To(t) = door
-                        && nodes[t.v as usize].pos == UNREACHED
-                    {
-                        nodes[t.v as usize] = Node {
-                            dist,
-                            up: t.door,
-                            pos: queue.len() as u32,
-                        };
-                        queue.push(t.v);
-                        if stop(t.v as usize, dist) {
-                            break 'grow;
-                        }
-                    }
-                }
-                (next, at) = (next + 1, 0);
-            }
-        }
-        (self.next, self.door) = (next, at);
+        let mut marks = Logged {
+            nodes: &mut self.nodes,
+            begun: &mut self.begun,
+        };
+        let mut at = (self.next, self.door);
+        breadth_first(map, &mut marks, &mut self.queue, &mut at, &mut stop);
+        (self.next, self.door) = at;
     }
 
     /// GREEDY's next edge from v0 (MODEL.md §5: the closest vertex with a
