@@ -29,7 +29,7 @@ pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
         let x = *stack
             .last()
             .expect("the stack holds v0 while U is not empty");
-        let Some(a) = map.open_doors(x).next() else {
+        let Some(a) = map.first_open(x) else {
             // x is saturated: back to its parent.
             stack.pop();
             pose.cross(robot, &map, 0, Intent::Travel)?;

@@ -323,7 +323,9 @@ impl<S: Storage> Map<S> {
         // crossing.
         let start = self.doors.len() as u32;
         self.doors.push(Door::To(e));
-        self.doors.resize(self.doors.len() + degree - 1, Door::Open);
+        if degree > 1 {
+            self.doors.resize(self.doors.len() + degree - 1, Door::Open);
+        }
         // Door 1 is the first open one; with one door, 1 = degree says none is.
         self.rows.push(Row {
             start,

@@ -119,7 +119,7 @@ impl Dfs {
     fn step(&mut self, robot: &mut Robot) -> Result<(), Halt> {
         let x = self.top();
         let room = self.length.is_none_or(|l| self.laid() < l as usize);
-        let a = self.map.open_doors(x).next();
+        let a = self.map.first_open(x);
         match a {
             Some(a) if room => self.explore(robot, Half::new(x, a)),
             _ if self.laid() > 0 => self.rewind(robot),
