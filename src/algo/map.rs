@@ -272,7 +272,9 @@ impl<S: Storage> Map<S> {
     }
 
     /// Removes e from U: it is now the edge under exploration.
-    #[inline]
+    // Always inlined: the string search takes a door of the hub for every
+    // leaf of a star (callgrind: -1.4 % a crossing there, the rest ±0.5 %).
+    #[inline(always)]
     pub fn take(&mut self, e: Half) {
         let i = self.index(e);
         let door = &mut self.doors[i];
