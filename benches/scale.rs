@@ -151,7 +151,7 @@ fn degree() {
                 format!("{ns:.1}")
             }
         };
-        let h_ratio = if lhyp > 0 && shyp > 0 {
+        let h_ratio_text = if lhyp > 0 && shyp > 0 {
             format!("{h_ratio:.2}")
         } else {
             "-".into()
@@ -164,7 +164,7 @@ fn degree() {
             ratio,
             per_h(lh, lhyp),
             per_h(sh, shyp),
-            h_ratio,
+            h_ratio_text,
             star.n() - 1
         );
     }

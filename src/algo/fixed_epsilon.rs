@@ -49,8 +49,8 @@ pub(super) fn run_with(robot: &mut Robot, prune: bool) -> Result<Map, Halt> {
 }
 
 /// The lists a validation builds, kept from one exploration to the next: on
-/// a star `fixed-epsilon+` tests no hypothesis at all, and allocating its
-/// empty lists afresh was a sixth of the run.
+/// a star `fixed-epsilon+` tests no hypothesis at all, and allocating room
+/// for lists that stayed empty was a sixth of the run.
 #[derive(Default)]
 struct Lists {
     at: Vec<(u32, u32)>,
@@ -72,33 +72,21 @@ fn validate(
     // an augmentation: one tree serves every hypothesis of this e, and
     // grows on from the last one's.
     tree.update(map, e);
-    let mut hypotheses = std::mem::take(&mut lists.hypotheses);
+    let Lists {
+        at,
+        hypotheses,
+        path,
+        degrees,
+    } = lists;
     if prune {
-        hypotheses_of_degree_into(map, tree, robot.degree(), &mut lists.at, &mut hypotheses);
+        hypotheses_of_degree_into(map, tree, robot.degree(), at, hypotheses);
     } else {
-        hypotheses_into(map, tree, &mut hypotheses);
+        hypotheses_into(map, tree, hypotheses);
     }
-    let paths = (&mut lists.path, &mut lists.degrees);
-    let pose = test_all(robot, map, (tree, paths), e, &hypotheses, 0, prune);
-    lists.hypotheses = hypotheses;
-    pose
-}
-
-/// Tests `hypotheses` in order by walks home (along `tree`), the robot at
-/// v_u with its door 0 entry-relative door `turn`, then augments S.
-fn test_all(
-    robot: &mut Robot,
-    map: &mut Map,
-    (tree, (path, degrees)): (&mut Tree, (&mut Vec<u32>, &mut Vec<usize>)),
-    e: Half,
-    hypotheses: &[Half],
-    turn: usize,
-    prune: bool,
-) -> Result<Pose, Halt> {
     let of = hypotheses.len() as u32;
     // The entry-relative index of the robot's current door 0 at v_u: a retrace
     // comes back by the first door of the last test path, not by e.
-    let mut turn = turn;
+    let mut turn = 0;
     for (k, h) in hypotheses.iter().enumerate() {
         test_path_into(map, tree, *h, path, prune.then_some(&mut *degrees));
         robot.test(k as u32 + 1, of, *h, || path.clone())?;

@@ -40,7 +40,8 @@ pub enum Door {
 #[derive(Clone, Debug)]
 pub struct Map<S: Storage = Plain> {
     /// Every door of S in one table, vertex after vertex: a new vertex costs
-    /// no allocation of its own (the knotted runs add one per crossing).
+    /// no allocation of its own (the knotted runs add one every other
+    /// crossing).
     doors: S::Table<Door>,
     /// One record per vertex: where its doors are, and its indexes.
     rows: S::Table<Row>,
@@ -87,8 +88,10 @@ impl Row {
     }
 }
 
-/// Two maps are equal when they hold the same doors: the order of the
-/// index `with_open` depends on the history, not on S and U.
+/// Two maps are equal when they hold the same doors, vertex by vertex: the
+/// rows are compared by where their doors lie only, since a row's first open
+/// door follows from its doors and its slot, like the order of the index
+/// `with_open`, depends on the history, not on S and U.
 impl<S: Storage, T: Storage> PartialEq<Map<T>> for Map<S> {
     fn eq(&self, other: &Map<T>) -> bool {
         let places = |r: &Row| (r.start, r.end);
@@ -228,7 +231,7 @@ impl<S: Storage> Map<S> {
         row.first_open < row.degree()
     }
 
-    /// Keeps `first_open[v]` true after door `door` of v left U.
+    /// Keeps v's first open door true after door `door` of v left U.
     #[inline]
     fn closed(&mut self, v: usize, door: usize) {
         let row = self.rows[v];

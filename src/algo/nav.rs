@@ -119,9 +119,8 @@ impl From<Pose> for Arrival {
 pub(super) fn greedy<A: Into<Arrival>>(
     robot: &mut Robot,
     map: Map,
-    arrive: impl FnMut(&mut Robot, &mut Map, Half) -> Result<A, Halt>,
+    mut arrive: impl FnMut(&mut Robot, &mut Map, Half) -> Result<A, Halt>,
 ) -> Result<Map, Halt> {
-    let mut arrive = arrive;
     greedy_with(robot, map, &mut BySearch, |robot, map, _, e| {
         arrive(robot, map, e)
     })
@@ -210,10 +209,7 @@ pub(super) fn greedy_or_stuck<A: Into<Arrival>>(
     map: Map,
     arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
 ) -> Result<Explored, Halt> {
-    let mut arrive = arrive;
-    let arrive =
-        |robot: &mut Robot, map: &mut Map, _: &mut BySearch, e, level| arrive(robot, map, e, level);
-    explore_from(robot, map, Pose::start(), 1, &mut BySearch, arrive)
+    explore_by_search(robot, map, Pose::start(), 1, arrive)
 }
 
 /// GREEDY for a robot that can try harder, going on from S and a pose the
@@ -228,10 +224,7 @@ pub(super) fn greedy_thorough_from<A: Into<Arrival>>(
     pose: Pose,
     arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
 ) -> Result<Map, Halt> {
-    let mut arrive = arrive;
-    let arrive =
-        |robot: &mut Robot, map: &mut Map, _: &mut BySearch, e, level| arrive(robot, map, e, level);
-    match explore_from(robot, map, pose, DEEPEST, &mut BySearch, arrive)? {
+    match explore_by_search(robot, map, pose, DEEPEST, arrive)? {
         Explored::Done(map) => Ok(map),
         Explored::Stuck { map, .. } => Err(stuck(&map)),
     }
@@ -239,6 +232,20 @@ pub(super) fn greedy_thorough_from<A: Into<Arrival>>(
 
 /// The last level of effort of [`greedy_thorough_from`].
 pub(super) const DEEPEST: u8 = 2;
+
+/// [`explore_from`] planned by GREEDY's own search, which `arrive` has no
+/// use for.
+fn explore_by_search<A: Into<Arrival>>(
+    robot: &mut Robot,
+    map: Map,
+    pose: Pose,
+    deepest: u8,
+    mut arrive: impl FnMut(&mut Robot, &mut Map, Half, u8) -> Result<A, Halt>,
+) -> Result<Explored, Halt> {
+    let arrive =
+        |robot: &mut Robot, map: &mut Map, _: &mut BySearch, e, level| arrive(robot, map, e, level);
+    explore_from(robot, map, pose, deepest, &mut BySearch, arrive)
+}
 
 /// The loop of GREEDY; levels of effort above 0, up to `deepest`, only
 /// for a robot that can do more when asked to.

@@ -41,7 +41,7 @@ impl Search {
         Search::default()
     }
 
-    /// The one search: from `root`, calling `stop(w, dist)` on each newly
+    /// A fresh search from `root`, calling `stop(w, dist)` on each newly
     /// discovered vertex in discovery order (non-decreasing distance); a true
     /// answer ends the search there.
     fn grow(&mut self, map: &Map, root: usize, mut stop: impl FnMut(usize, u32) -> bool) {
@@ -202,8 +202,10 @@ pub(super) trait Marks {
     /// Discovers `v` (at `dist`, its parent by its door `up`, queue position
     /// `pos`) unless it is already: whether it was new.
     fn discover(&mut self, v: usize, dist: u32, up: u32, pos: u32) -> bool;
-    /// The search starts reading the doors of the next vertex of the queue,
-    /// `queue_len` vertices discovered so far.
+    /// The search starts reading the doors of a vertex of the queue, at its
+    /// door 0 (once per queue position: a search that resumes in the middle
+    /// of a vertex's doors does not begin it again), `queue_len` vertices
+    /// discovered so far.
     fn begin(&mut self, _queue_len: usize) {}
 }
 
@@ -239,7 +241,6 @@ impl Marks for Stamped<'_> {
 /// it. Goes on from `at` (queue position, next door) with the discovered
 /// vertices in `queue`, calling `stop(w, dist)` on each newly discovered
 /// vertex; a true answer ends it there, with `at` where it would go on.
-/// Returns whether `stop` ended it.
 #[inline]
 pub(super) fn breadth_first(
     map: &Map,
@@ -247,10 +248,9 @@ pub(super) fn breadth_first(
     queue: &mut Vec<u32>,
     at: &mut (usize, usize),
     stop: &mut impl FnMut(usize, u32) -> bool,
-) -> bool {
+) {
     // Local copies, so that the loop keeps them in registers.
     let (mut next, mut door) = *at;
-    let mut stopped = false;
     'search: while let Some(&v) = queue.get(next) {
         let doors = map.doors_of(v as usize);
         if door == 0 {
@@ -264,7 +264,6 @@ pub(super) fn breadth_first(
             {
                 queue.push(t.v);
                 if stop(t.v as usize, dist) {
-                    stopped = true;
                     break 'search;
                 }
             }
@@ -272,7 +271,6 @@ pub(super) fn breadth_first(
         (next, door) = (next + 1, 0);
     }
     *at = (next, door);
-    stopped
 }
 
 /// The shortest S-path from `from` to `to` (not `from`) into `path`, read

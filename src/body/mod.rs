@@ -127,9 +127,9 @@ impl<S: Storage> Body<S> {
     }
 
     /// Cross door `door`; lays a segment when holding a tied string's free end.
-    // Always inlined into the robot's `try_go`, its one caller a crossing:
-    // left to itself the compiler at times kept it a call of its own, a
-    // quarter more instructions a crossing for fixed-epsilon.
+    // Always inlined, for the robot's `try_go`, its caller on every
+    // crossing of a run: left to itself the compiler at times kept it a call
+    // of its own, a quarter more instructions a crossing for fixed-epsilon.
     #[inline(always)]
     pub fn go(&mut self, door: usize, intent: Intent) -> Result<Step, Misuse> {
         let port = self.check_door(door)?;
