@@ -57,6 +57,7 @@ struct Lists {
     hypotheses: Vec<Half>,
     path: Vec<u32>,
     degrees: Vec<usize>,
+    taken: Vec<(usize, usize)>,
 }
 
 /// At v_u, just entered by e: tests the hypotheses in order, then augments S.
@@ -77,6 +78,7 @@ fn validate(
         hypotheses,
         path,
         degrees,
+        taken,
     } = lists;
     if prune {
         hypotheses_of_degree_into(map, tree, robot.degree(), at, hypotheses);
@@ -90,8 +92,8 @@ fn validate(
     for (k, h) in hypotheses.iter().enumerate() {
         test_path_into(map, tree, *h, path, prune.then_some(&mut *degrees));
         robot.test(k as u32 + 1, of, *h, || path.clone())?;
-        let walk = walk(robot, path, turn, prune.then_some(&degrees[..]))?;
-        match walk.verdict {
+        let verdict = walk(robot, path, turn, prune.then_some(&degrees[..]), taken)?;
+        match verdict {
             Ok(()) => {
                 robot.note(Event::Confirm)?;
                 robot.note(Event::Loop { e, other: *h })?;
@@ -100,7 +102,7 @@ fn validate(
                 // door; a path of no crossing leaves it at v_u = v0 turned by
                 // `turn` from its entry door b.
                 let entered = *path.last().expect("a test path ends with its arrival door");
-                let ref_door = if walk.taken.is_empty() {
+                let ref_door = if taken.is_empty() {
                     (entered as usize + turn) % map.degree(0)
                 } else {
                     entered as usize
@@ -110,10 +112,10 @@ fn validate(
             Err(case) => {
                 robot.note(Event::Reject {
                     case,
-                    after: walk.taken.len() as u32,
+                    after: taken.len() as u32,
                 })?;
-                if let Some(&(first, _)) = walk.taken.first() {
-                    retrace(robot, &walk.taken)?;
+                if let Some(&(first, _)) = taken.first() {
+                    retrace(robot, taken)?;
                     turn = first;
                 }
             }
@@ -243,25 +245,21 @@ pub(super) fn test_path_into(
     path.push(entered as u32);
 }
 
-/// What walking a test path did.
-pub(super) struct Walk {
-    /// Each crossing made: (its door relative to the entry of the vertex it
-    /// left, that vertex's sensed degree). At v_u the entry is e's far end.
-    pub taken: Vec<(usize, usize)>,
-    pub verdict: Result<(), Case>,
-}
-
 /// Walks a test path from v_u, whose current door 0 is entry-relative door
 /// `turn`, sensing the string before each step and at the end; with
 /// `degrees` (`fixed-epsilon+`), a sensed degree other than S's rejects too.
-pub(super) fn walk(
+/// The verdict, with each crossing made in `taken`: (its door relative to
+/// the entry of the vertex it left, that vertex's sensed degree; at v_u the
+/// entry is e's far end).
+fn walk(
     robot: &mut Robot,
     path: &[u32],
     turn: usize,
     degrees: Option<&[usize]>,
-) -> Result<Walk, Halt> {
+    taken: &mut Vec<(usize, usize)>,
+) -> Result<Result<(), Case>, Halt> {
     let (doors, arrival) = path.split_at(path.len() - 1);
-    let mut taken = Vec::with_capacity(doors.len());
+    taken.clear();
     let mut turn = turn;
     let wrong_degree =
         |robot: &Robot, step: usize| degrees.is_some_and(|d| d[step] != robot.degree());
@@ -277,10 +275,7 @@ pub(super) fn walk(
             None
         };
         if let Some(case) = verdict {
-            return Ok(Walk {
-                taken,
-                verdict: Err(case),
-            });
+            return Ok(Err(case));
         }
         let d = robot.degree();
         robot.go(wrap(door + d - turn, d), Intent::Validate)?;
@@ -301,7 +296,7 @@ pub(super) fn walk(
         }
         _ => Err(Case::WrongEnd),
     };
-    Ok(Walk { taken, verdict })
+    Ok(verdict)
 }
 
 /// Crosses back the steps actually taken, last first, to v_u.
