@@ -72,7 +72,7 @@ fn validate(
     // Test paths run up the search tree rooted at v0, which only changes on
     // an augmentation: one tree serves every hypothesis of this e, and
     // grows on from the last one's.
-    tree.update(map, e);
+    tree.sync(map);
     let Lists {
         at,
         hypotheses,

@@ -76,7 +76,7 @@ fn validate(
 ) -> Result<Pose, Halt> {
     let d = robot.degree();
     let here = robot.tied_here().map(|s| s.unwrap_or(0));
-    tree.update(map, e);
+    tree.sync(map);
     let open = &mut room.open;
     hypotheses_of_degree_into(map, tree, d, &mut room.at, open);
     open.retain(|h| {

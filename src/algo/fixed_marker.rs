@@ -95,7 +95,7 @@ fn validate(
     (e, refuted): (Half, &mut Vec<Half>),
     mut thorough: Option<&mut Measured>,
 ) -> Result<Arrival, Halt> {
-    tree.update(map, e);
+    tree.sync(map);
     let mut hypotheses = hypotheses(map, tree);
     hypotheses.retain(|h| !refuted.contains(h));
     let of = hypotheses.len() as u32;

@@ -56,6 +56,9 @@ pub struct Map<S: Storage = Plain> {
     /// map's (`Search::path`).
     identity: Identity,
     edits: u64,
+    /// The two vertices the last augmentation joined (for a non-loop one,
+    /// e's and the new vertex): the only ones whose doors it changed.
+    last: (u32, u32),
 }
 
 /// A map vertex: its doors, its first door in U, its place in the list of
@@ -149,6 +152,7 @@ impl<S: Storage> Map<S> {
             edges: 0,
             identity: Identity::fresh(),
             edits: 0,
+            last: (0, 0),
         }
     }
 
@@ -345,6 +349,7 @@ impl<S: Storage> Map<S> {
         self.edits += 1;
         self.close(e, far);
         self.edges += 1;
+        self.last = (e.v, v as u32);
         v
     }
 
@@ -355,6 +360,15 @@ impl<S: Storage> Map<S> {
         self.close(e, other);
         self.close(other, e);
         self.edges += 1;
+        self.last = (e.v, other.v);
+    }
+
+    /// The two vertices the last augmentation joined, the only ones whose
+    /// doors it changed. One augmentation moves the edition's edit count by
+    /// 2 (two doors become explored), so a reader of an edition 2 edits
+    /// back knows what changed since.
+    pub fn last_augmentation(&self) -> (usize, usize) {
+        (self.last.0 as usize, self.last.1 as usize)
     }
 
     /// A map given whole, as a robot program hands it over: `doors[v][i]` is
@@ -370,6 +384,7 @@ impl<S: Storage> Map<S> {
             edges: 0,
             identity: Identity::fresh(),
             edits: 0,
+            last: (0, 0),
         };
         for (v, vertex) in doors.iter().enumerate() {
             let start = map.doors.len() as u32;

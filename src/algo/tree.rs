@@ -12,11 +12,11 @@
 //! doors in increasing order, a vertex's parent the first to discover it).
 //! The robot explores where S ends, far from v0, so little is redone.
 //!
-//! The tree learns what changed from the edge each call says is under
-//! exploration: at the next call, that edge's far end is the other vertex.
-//! Anything else (another map, more edits than one augmentation makes) and
-//! the tree starts again from v0: slower, never wrong. A proptest holds it
-//! equal to a fresh search after random augmentations.
+//! The tree learns what changed from the map, which records the two
+//! vertices its last augmentation joined. Anything else (another map, more
+//! edits than one augmentation makes) and the tree starts again from v0:
+//! slower, never wrong. A proptest holds it equal to a fresh search after
+//! random augmentations.
 
 use super::map::Map;
 use super::nav::{Plan, Pose};
@@ -40,9 +40,8 @@ pub struct Tree {
     /// The queue position whose doors are read next, and the next door.
     next: usize,
     door: usize,
-    /// The map this tree was grown on, and the edge under exploration then.
+    /// The edition of S this tree was grown on.
     edition: Option<(u64, u64)>,
-    exploring: Option<Half>,
     /// The last path read off the tree (kept to reuse its buffer).
     path: Vec<Half>,
 }
@@ -99,24 +98,15 @@ impl Tree {
         Tree::default()
     }
 
-    /// Brings the tree to `map`, where `e` is now under exploration; since
-    /// the last call, S may have changed by the augmentation of the edge
-    /// under exploration then (or not at all, when it was put back).
-    pub fn update(&mut self, map: &Map, e: Half) {
-        self.sync(map);
-        self.exploring = Some(e);
-    }
-
-    /// Brings the tree to `map`, as [`Tree::update`] does, with no new edge
-    /// under exploration.
-    fn sync(&mut self, map: &Map) {
+    /// Brings the tree to `map`: since the last call, S may have changed by
+    /// one augmentation (or not at all).
+    pub fn sync(&mut self, map: &Map) {
         let (identity, edits) = map.edition();
-        let changed = match (self.edition, self.exploring) {
-            (Some((i, before)), _) if i == identity && before == edits => Some(None),
-            // One augmentation: two doors closed, the old e and its far end.
-            (Some((i, before)), Some(old)) if i == identity && before + 2 == edits => map
-                .target(old)
-                .map(|far| Some((old.v as usize, far.v as usize))),
+        let changed = match self.edition {
+            Some((i, before)) if i == identity && before == edits => Some(None),
+            Some((i, before)) if i == identity && before + 2 == edits => {
+                Some(Some(map.last_augmentation()))
+            }
             _ => None,
         };
         if self.nodes.len() < map.n() {
@@ -128,7 +118,6 @@ impl Tree {
             None => self.restart(),
         }
         self.edition = Some((identity, edits));
-        self.exploring = None;
     }
 
     /// The search from v0 with nothing done yet.
@@ -293,7 +282,7 @@ mod tests {
                     break;
                 };
                 map.take(e);
-                tree.update(&map, e);
+                tree.sync(&map);
                 // Part of the tree, as a robot that needs only some of it grows it.
                 let mut left = stops[k];
                 tree.grow(&map, |_, _| {
@@ -303,13 +292,13 @@ mod tests {
                 augment(&mut map, e, *step);
                 // GREEDY's next edge from v0, read off the tree grown on.
                 let mut from_v0 = Tree::new();
-                from_v0.update(&map, e);
+                from_v0.sync(&map);
                 prop_assert_eq!(tree.nearest_open(&map), Search::new().closest_open_but(&map, 0, &[]));
                 prop_assert_eq!(from_v0.nearest_open(&map), Search::new().closest_open_but(&map, 0, &[]));
                 let mut whole = Tree::new();
-                whole.update(&map, e);
+                whole.sync(&map);
                 whole.grow(&map, |_, _| false);
-                tree.update(&map, e);
+                tree.sync(&map);
                 tree.grow(&map, |_, _| false);
                 let want = full(&map, 0);
                 for (v, want) in want.iter().enumerate() {
