@@ -103,16 +103,16 @@ fn validate(
         open.retain(|h| step(map, Some(start(*h)), i).is_none_or(|(_, p)| p == seen));
     }
     let mut k = 0;
-    while let Some(&h) = open.first() {
+    while let Some(&h) = room.open.first() {
         k += 1;
-        let path = &mut room.path;
-        test_path_into(map, tree, h, path, None);
-        robot.test(k, k + open.len() as u32 - 1, h, || path.clone())?;
-        let lists = (&mut room.states, &mut room.taken);
-        if walk_home(robot, map, (open, lists), path, turn)? {
+        test_path_into(map, tree, h, &mut room.path, None);
+        let left = room.open.len() as u32;
+        robot.test(k, k + left - 1, h, || room.path.clone())?;
+        if walk_home(robot, map, room, turn)? {
             robot.note(Event::Confirm)?;
             robot.note(Event::Loop { e, other: h })?;
             map.join(e, h);
+            let path = &room.path;
             let entered = *path.last().expect("a test path ends with its arrival door") as usize;
             let ref_door = if path.len() == 1 {
                 (entered + turn) % map.degree(0)
@@ -121,8 +121,8 @@ fn validate(
             };
             return Ok(Pose { at: 0, ref_door });
         }
-        if path.len() > 1 {
-            turn = path[0] as usize;
+        if room.path.len() > 1 {
+            turn = room.path[0] as usize;
         }
     }
     robot.note(Event::NonLoop { degree: d as u32 })?;
@@ -133,27 +133,19 @@ fn validate(
     })
 }
 
-/// The open hypotheses, and room for their predicted states and the
-/// crossings of a walk.
-type Lists<'r> = (
-    &'r mut Vec<Half>,
-    (
-        &'r mut Vec<Option<(usize, usize)>>,
-        &'r mut Vec<(usize, usize)>,
-    ),
-);
-
-/// Walks the test path of `open[0]` from v_u (door 0 entry-relative `turn`);
-/// after each crossing drops every open hypothesis that predicted something
-/// else along the same doors. The walked one still open at the end is
-/// confirmed (true); else the robot retraces to v_u (false).
-fn walk_home(
-    robot: &mut Robot,
-    map: &Map,
-    (open, (states, taken)): Lists,
-    path: &[u32],
-    turn: usize,
-) -> Result<bool, Halt> {
+/// Walks `room.path`, the test path of the first open hypothesis, from v_u
+/// (door 0 entry-relative `turn`); after each crossing drops every open
+/// hypothesis that predicted something else along the same doors. The
+/// walked one still open at the end is confirmed (true); else the robot
+/// retraces to v_u (false).
+fn walk_home(robot: &mut Robot, map: &Map, room: &mut Room, turn: usize) -> Result<bool, Halt> {
+    let Room {
+        open,
+        path,
+        states,
+        taken,
+        ..
+    } = room;
     let h = open[0];
     let doors = &path[..path.len() - 1];
     states.clear();
