@@ -125,6 +125,14 @@ pub struct CheckArgs {
     /// Stop each run after this many crossings.
     #[arg(long, value_name = "N", default_value_t = 10_000_000)]
     pub max_crossings: u64,
+    /// Save the robot's stderr, world by world under a header each, to
+    /// FILE. Without it the stderr is not shown: a failing world's line
+    /// quotes its last line.
+    #[arg(long, value_name = "FILE")]
+    pub robot_log: Option<PathBuf>,
+    /// Overwrite an existing --robot-log file.
+    #[arg(long)]
+    pub force: bool,
 }
 
 pub fn run(cmd: RobotCmd) -> super::CliResult {
@@ -234,11 +242,14 @@ fn check(args: CheckArgs) -> super::CliResult {
         robot: Some(args.command.clone()),
         oracle: Some(args.oracle.clone()),
         robot_timeout: Some(args.robot_timeout.clone()),
-        robot_log: None,
+        robot_log: args.robot_log.clone(),
     };
+    // Collected world by world, never passed through: 49 runs of a robot
+    // that prints a traceback each would bury the verdicts.
     let (choice, remote) = robot
-        .choice(args.length, Stderr::Inherit, false)?
+        .choice(args.length, Stderr::Collect, args.force)?
         .expect("a command");
+    let mut log = Log::default();
     // The built-in whose oracle the robot carries, as the baseline.
     let builtin = (choice.algorithm.name != clew::algo::NO_ORACLE.name)
         .then(|| Choice::new(choice.algorithm.name, args.length).ok())
@@ -269,6 +280,7 @@ fn check(args: CheckArgs) -> super::CliResult {
             Some(args.max_crossings),
             &mut clew::body::NullSink,
         );
+        let said = log.add(name, &world, remote.take_log().unwrap_or_default());
         let base = builtin.as_ref().map(|b| {
             clew::run::run(
                 &world,
@@ -337,8 +349,16 @@ fn check(args: CheckArgs) -> super::CliResult {
         } else {
             bad += 1;
         }
+        // Quoted where it may say why (a crash, an exception), not where
+        // the robot only repeats the fault clew told it.
+        let said = match said {
+            Some(last) if !ok && !verdict.contains(after_label(&last)) => {
+                format!("; its stderr ends: {}", clew::text::echo(&last))
+            }
+            _ => String::new(),
+        };
         println!(
-            "{} {} (n={}, m={}): {verdict}{beside}{twin_note}",
+            "{} {} (n={}, m={}): {verdict}{beside}{twin_note}{said}",
             if ok { "ok  " } else { "FAIL" },
             clew::text::echo(name),
             world.n(),
@@ -346,6 +366,15 @@ fn check(args: CheckArgs) -> super::CliResult {
         );
     }
     println!("{good} passed, {bad} failed");
+    match &args.robot_log {
+        Some(path) => write_log(path, &log.text, args.force)?,
+        None if log.worlds > 0 => eprintln!(
+            "clew: note: the robot wrote to its stderr in {} of {} worlds; --robot-log FILE keeps it",
+            log.worlds,
+            worlds.len()
+        ),
+        None => {}
+    }
     if bad > 0 {
         return Err(Failure::failed(format!(
             "robot check: {bad} of {} worlds failed",
@@ -353,6 +382,53 @@ fn check(args: CheckArgs) -> super::CliResult {
         )));
     }
     Ok(())
+}
+
+/// The robot's stderr over a conformance run, each world's under a header,
+/// kept to [`LOG_LIMIT`] bytes in all.
+#[derive(Default)]
+struct Log {
+    text: Vec<u8>,
+    /// Worlds whose run wrote to stderr.
+    worlds: usize,
+    cut: bool,
+}
+
+/// The most of the robot's stderr a conformance run keeps, as a single
+/// run's `--robot-log` does (`clew::remote`).
+const LOG_LIMIT: usize = 16 << 20;
+
+impl Log {
+    /// Adds one world's stderr; returns its last line, if it wrote any.
+    fn add(&mut self, name: &str, world: &clew::world::World, bytes: Vec<u8>) -> Option<String> {
+        let text = String::from_utf8_lossy(&bytes);
+        let last = text.lines().rev().find(|l| !l.trim().is_empty())?;
+        self.worlds += 1;
+        let header = format!("== {name} (n={}, m={}) ==\n", world.n(), world.m());
+        let room = LOG_LIMIT.saturating_sub(self.text.len());
+        let body = header.len() + bytes.len() + usize::from(!bytes.ends_with(b"\n"));
+        if body <= room {
+            self.text.extend_from_slice(header.as_bytes());
+            self.text.extend_from_slice(&bytes);
+            if !bytes.ends_with(b"\n") {
+                self.text.push(b'\n');
+            }
+        } else if !self.cut {
+            self.cut = true;
+            self.text
+                .extend_from_slice(b"== clew: the log stops here, at 16 MiB ==\n");
+        }
+        Some(last.trim().to_string())
+    }
+}
+
+/// A stderr line without its leading label (`clew_robot.Fault: `,
+/// `Error: `), to tell a repeated fault from news.
+fn after_label(line: &str) -> &str {
+    match line.split_once(": ") {
+        Some((label, rest)) if !label.contains(' ') => rest,
+        _ => line,
+    }
 }
 
 fn b_name(b: &Option<Choice>) -> String {

@@ -242,6 +242,93 @@ fn robot_check_passes_the_dfs_robot_and_fails_a_wrong_one() {
     assert!(String::from_utf8_lossy(&rule.stdout).contains("PROTOCOL OR RULE VIOLATION: line 1"));
 }
 
+/// `robot check` keeps the robot's stderr off the terminal: a failing
+/// world's line quotes its last line, `--robot-log` keeps it all under a
+/// header per world, and an existing log is not overwritten without
+/// `--force`.
+#[test]
+fn robot_check_collects_the_robots_stderr_world_by_world() {
+    let dir = tempfile::tempdir().unwrap();
+    // No shipped scenarios: the generated worlds and their twins only.
+    let none = dir.path().join("none");
+    std::fs::create_dir(&none).unwrap();
+    let log = dir.path().join("robot.log");
+    let (none, log_arg) = (none.to_str().unwrap(), log.to_str().unwrap());
+    let crash = "python3 tests/data/robots/fault.py crash";
+    let check = |extra: &[&str]| {
+        let mut args = vec![
+            "robot",
+            "check",
+            crash,
+            "--oracle",
+            "knots-door",
+            "--scenarios",
+            none,
+        ];
+        args.extend_from_slice(extra);
+        clew(&args)
+    };
+    let out = check(&[]);
+    let (text, err) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
+    assert_eq!(out.status.code(), Some(1), "{text}{err}");
+    let fails: Vec<&str> = text.lines().filter(|l| l.starts_with("FAIL")).collect();
+    assert_eq!(fails.len(), 18, "{text}");
+    for line in &fails {
+        assert!(
+            line.ends_with("; its stderr ends: fault.py: crashing on purpose"),
+            "{line}"
+        );
+    }
+    assert!(
+        !err.contains("crashing on purpose"),
+        "passed through: {err}"
+    );
+    assert!(
+        err.contains("the robot wrote to its stderr in 18 of 18 worlds; --robot-log FILE keeps it"),
+        "{err}"
+    );
+
+    let out = check(&["--robot-log", log_arg]);
+    assert_eq!(out.status.code(), Some(1));
+    let kept = std::fs::read_to_string(&log).unwrap();
+    assert!(
+        kept.starts_with(
+            "== cycle 3 (n=3, m=3) ==\nfault.py: crashing on purpose\n== cycle 5 (n=5, m=5) ==\n"
+        ),
+        "{kept}"
+    );
+    assert_eq!(kept.matches("crashing on purpose").count(), 18, "{kept}");
+
+    // Kept without --force, refused before any robot runs.
+    std::fs::write(&log, "mine").unwrap();
+    let out = check(&["--robot-log", log_arg]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("pass --force"));
+    assert!(out.stdout.is_empty());
+    assert_eq!(std::fs::read_to_string(&log).unwrap(), "mine");
+    let out = check(&["--robot-log", log_arg, "--force"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(
+        std::fs::read_to_string(&log)
+            .unwrap()
+            .matches("crashing on purpose")
+            .count(),
+        18
+    );
+
+    // A robot that only repeats the fault clew told it is not quoted.
+    let out = clew(&["robot", "check", DFS, "--scenarios", none]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("FAIL cycle 3 (n=3, m=3): PROTOCOL OR RULE VIOLATION"),
+        "{text}"
+    );
+    assert!(!text.contains("its stderr ends"), "{text}");
+}
+
 #[test]
 fn the_rust_example_robot_equals_knots_door() {
     // In the test profile, whose build of clew and its dependencies this
