@@ -2,14 +2,21 @@
 //! `Embedded` world (edges and rotation) that rebuilds the very same world.
 
 use super::{Scenario, Spec, WorldSpec};
-use crate::world::World;
 
 /// The scenario as an `Embedded` spec with an explicit rotation: edge k joins
 /// the k-th port pair in (vertex, port) order, and `rotation[v][p]` is the
 /// edge at port p of v. Building it gives a world equal to `scenario.world`,
 /// so a generated lattice can be edited by hand.
 pub fn embedded_spec(scenario: &Scenario) -> Spec {
-    let (edges, rotation) = edges_and_rotation(&scenario.world);
+    let world = &scenario.world;
+    let (edges, rotation) = edges_and_rotation(
+        world.n(),
+        |v| world.degree(v),
+        |v, p| {
+            let e = world.end(v, p);
+            (e.vertex, e.port)
+        },
+    );
     Spec {
         name: scenario.spec.name.clone(),
         description: scenario.spec.description.clone(),
@@ -23,20 +30,26 @@ pub fn embedded_spec(scenario: &Scenario) -> Spec {
     }
 }
 
-fn edges_and_rotation(world: &World) -> (Vec<(usize, usize)>, Vec<Vec<usize>>) {
-    let mut edges = Vec::with_capacity(world.m());
-    let mut rotation: Vec<Vec<usize>> = (0..world.n())
-        .map(|v| vec![usize::MAX; world.degree(v)])
-        .collect();
-    for v in 0..world.n() {
-        for p in 0..world.degree(v) {
+/// Edge k joins the k-th port pair in (vertex, port) order, and
+/// `rotation[v][p]` is the edge at port p of v, for `n` vertices whose port
+/// p of v leads to `end(v, p)` (a world's, or an exchange's without an open
+/// door).
+pub(super) fn edges_and_rotation(
+    n: usize,
+    degree: impl Fn(usize) -> usize,
+    end: impl Fn(usize, usize) -> (usize, usize),
+) -> (Vec<(usize, usize)>, Vec<Vec<usize>>) {
+    let mut edges = Vec::new();
+    let mut rotation: Vec<Vec<usize>> = (0..n).map(|v| vec![usize::MAX; degree(v)]).collect();
+    for v in 0..n {
+        for p in 0..rotation[v].len() {
             if rotation[v][p] != usize::MAX {
                 continue;
             }
-            let e = world.end(v, p);
+            let (w, q) = end(v, p);
             rotation[v][p] = edges.len();
-            rotation[e.vertex][e.port] = edges.len();
-            edges.push((v, e.vertex));
+            rotation[w][q] = edges.len();
+            edges.push((v, w));
         }
     }
     (edges, rotation)

@@ -1,4 +1,6 @@
-//! Scenario files (RON): the world, its start, and how to draw it.
+//! Scenario files (RON): the world, its start, and how to draw it. The
+//! exchange JSON that `scenario export --json` and `run --map-out` write is
+//! read too ([`json`]).
 //!
 //! [`parse`] and [`load`] turn text into a built [`Scenario`] or a one-line
 //! [`ScenarioError`] naming the file, the line and column where known, and
@@ -6,8 +8,10 @@
 //! large is allocated.
 
 mod build;
+pub mod exchange;
 mod export;
 mod holes;
+mod json;
 mod locate;
 pub mod planar_code;
 mod ron_error;
@@ -150,6 +154,10 @@ pub fn parse(text: &str, origin: &str) -> Result<Scenario, ScenarioError> {
             Some(at),
             "this is not a text file (control bytes); a scenario is RON text".into(),
         ));
+    }
+    if json::looks_like_json(text) {
+        let spec = json::spec(text, origin)?;
+        return spec.build().map_err(|e| fail(None, e.to_string()));
     }
     let spec: Spec = ron::Options::default()
         .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)

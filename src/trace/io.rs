@@ -244,7 +244,7 @@ fn not_a_trace(text: &str) -> Option<String> {
         || (rest.starts_with('[') && serde_json::from_str::<serde_json::Value>(text).is_ok())
     {
         if crate::exchange::Exchange::from_json(text).is_ok() {
-            "this is JSON in the exchange form (a world or a map, as `clew scenario export --json` or `clew run --map-out` write)".to_string()
+            "this is JSON in the exchange form (a world or a map, as `clew scenario export --json` or `clew run --map-out` write), a scenario to run or step on rather than a trace".to_string()
         } else {
             "this is JSON".to_string()
         }

@@ -250,3 +250,105 @@ fn cli_show_summarises() {
         assert!(text.contains(want), "{want}\n{text}");
     }
 }
+
+/// The exchange JSON reads back as a scenario: a world exported with
+/// `--json` is the same world, and a finished robot's map is a world on
+/// which every algorithm does exactly what it did on the original, and
+/// draws the same map again (map vertex 0 the start, in the robot's own
+/// numbering, so the robot meets its doors in the same order).
+#[test]
+fn exchange_json_reads_back_as_the_same_world_and_a_map_as_its_twin() {
+    use clew::algo::{ALGORITHMS, Choice};
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let mut names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "ron"))
+        .collect();
+    names.sort();
+    for path in names {
+        let s = scenario::load(&path).unwrap();
+        let text = Exchange::from_world(&s.world).to_json();
+        let back = scenario::parse(&text, "exported.json").unwrap();
+        assert_eq!(back.world, s.world, "{}", path.display());
+        assert_eq!(back.spec.name, "exported");
+        assert_eq!(Exchange::from_world(&back.world).to_json(), text);
+        // The spec a trace records builds the same world again.
+        assert_eq!(*back.spec.build().unwrap().world, *s.world);
+    }
+    let mut twins = 0;
+    for name in ["office", "self-loop", "parallel", "holes-10x10"] {
+        let world = shipped(name).world;
+        for a in ALGORITHMS {
+            let choice = Choice::new(a.name, a.takes_length.then_some(4)).unwrap();
+            let (first, events) = crate::common::record(&world, &choice);
+            if !first.correct() {
+                continue;
+            }
+            let map = first.map.clone().expect("a correct run has a map");
+            let text = Exchange::from_map(&map).to_json();
+            let twin = scenario::parse(&text, "map.json").unwrap();
+            let (again, twin_events) = crate::common::record(&twin.world, &choice);
+            assert_eq!(twin_events, events, "{name} {}", a.name);
+            assert_eq!(again.costs, first.costs, "{name} {}", a.name);
+            assert_eq!(again.map.as_ref(), Some(&map), "{name} {}", a.name);
+            twins += 1;
+        }
+    }
+    // Most runs finish (a marker cannot tell parallel doors apart).
+    assert!(twins >= 50, "{twins}");
+}
+
+#[test]
+fn cli_reads_exchange_json_and_refuses_a_partial_map_by_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let map = dir.path().join("office-map.json");
+    let map_arg = map.to_str().unwrap();
+    let out = clew(&[
+        "run",
+        "scenarios/office.ron",
+        "--algo",
+        "knots-door",
+        "--map-out",
+        map_arg,
+    ]);
+    assert!(out.status.success());
+    let out = clew(&["scenario", "show", map_arg]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.starts_with("name:        office-map\n"), "{text}");
+    assert!(text.contains("n = 8 vertices, m = 9 edges"), "{text}");
+    let out = clew(&["run", map_arg, "--algo", "knots-door", "--json"]);
+    assert!(String::from_utf8_lossy(&out.stdout).contains("\"crossings\":14,"));
+    let bad = [
+        (
+            "partial.json",
+            r#"{"start": 0, "start_port": 0, "vertices": [
+  {"doors": [{"to": 1, "door": 0}]},
+  {"doors": [{"to": 0, "door": 0}, null]}
+]}"#,
+            "partial.json: vertex 1 door 1 is unexplored (`null`)",
+        ),
+        (
+            "bad.json",
+            r#"{"start": 0, "start_port": 0, "vertices": [
+  {"doors": [{"to": 1, "dor": 0}]}
+]}"#,
+            "bad.json:2:28: unknown field `dor`",
+        ),
+    ];
+    for (name, text, want) in bad {
+        let path = dir.path().join(name);
+        std::fs::write(&path, text).unwrap();
+        for cmd in [
+            &["scenario", "show"][..],
+            &["run", "--algo", "knots-door"][..],
+        ] {
+            let mut args = cmd.to_vec();
+            args.push(path.to_str().unwrap());
+            let out = clew(&args);
+            assert_eq!(out.status.code(), Some(2), "{args:?}");
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert!(err.contains(want) && err.lines().count() == 1, "{err}");
+        }
+    }
+}
