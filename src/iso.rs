@@ -56,24 +56,74 @@ impl<S: Storage> Ports for Map<S> {
     }
 }
 
-/// Why two embedded graphs are not isomorphic.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+/// Why two embedded graphs, `a` and `b` of [`isomorphic`], are not
+/// isomorphic. Vertex numbers are each graph's own: [`Mismatch::between`]
+/// says which is which ("map vertex 3", "world vertex 5").
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Mismatch {
-    #[error("vertex counts differ: {0} against {1}")]
+    /// a has .0 vertices, b .1.
     Vertices(usize, usize),
-    #[error("vertex {0} has degree {1}, its image {2} has degree {3}")]
+    /// a's vertex .0 of degree .1 is matched with b's vertex .2 of degree .3.
     Degree(usize, usize, usize, usize),
-    #[error("door {1} of vertex {0} is unexplored")]
-    Unexplored(usize, usize),
-    #[error("door {1} of vertex {0} leads to {2}:{3}, but its image leads elsewhere")]
+    /// Door .2 of vertex .1 of one side is unexplored.
+    Unexplored(Side, usize, usize),
+    /// Door .1 of a's vertex .0 leads to a's .2:.3, but the matching door of b
+    /// does not lead to the match of that.
     Edge(usize, usize, usize, usize),
-    #[error("vertex {0} cannot be reached from the start")]
+    /// a's vertex .0 is not reached from a's start.
     Unreached(usize),
-    #[error("two vertices, {0} and {1}, map to the same vertex {2}")]
+    /// a's vertices .0 and .1 are both matched with b's vertex .2.
     NotInjective(usize, usize, usize),
-    #[error("start {0} or {1} is out of range for {2} vertices")]
+    /// a's start .0 or b's start .1 is not below the vertex count .2.
     Start(usize, usize, usize),
 }
+
+/// Which graph of a [`Mismatch`] a vertex belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Side {
+    A,
+    B,
+}
+
+impl Mismatch {
+    /// The mismatch in words, `a` and `b` naming the two graphs as nouns
+    /// ("map", "world").
+    pub fn between(&self, a: &str, b: &str) -> String {
+        match *self {
+            Mismatch::Vertices(x, y) => {
+                let noun = if x == 1 { "vertex" } else { "vertices" };
+                format!("the {a} has {x} {noun}, the {b} {y}")
+            }
+            Mismatch::Degree(v, d, w, e) => format!(
+                "{a} vertex {v} has degree {d}, but {b} vertex {w}, its match, has degree {e}"
+            ),
+            Mismatch::Unexplored(side, v, p) => {
+                let of = if side == Side::A { a } else { b };
+                format!("door {p} of {of} vertex {v} is unexplored")
+            }
+            Mismatch::Edge(v, p, t, j) => format!(
+                "door {p} of {a} vertex {v} leads to its vertex {t} door {j}, but the matching door of the {b} leads elsewhere"
+            ),
+            Mismatch::Unreached(v) => {
+                format!("{a} vertex {v} cannot be reached from the {a}'s start")
+            }
+            Mismatch::NotInjective(v, w, x) => {
+                format!("{a} vertices {v} and {w} are both matched with {b} vertex {x}")
+            }
+            Mismatch::Start(s, t, n) => format!(
+                "the {a}'s start {s} or the {b}'s start {t} is out of range for {n} vertices"
+            ),
+        }
+    }
+}
+
+impl std::fmt::Display for Mismatch {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.between("first graph", "second graph"))
+    }
+}
+
+impl std::error::Error for Mismatch {}
 
 /// Checks that `a` and `b` are isomorphic as rooted embedded graphs: a
 /// bijection f with f(start_a) = start_b and per vertex an offset r with port i
@@ -108,11 +158,11 @@ pub fn isomorphic(a: &impl Ports, b: &impl Ports) -> Result<(), Mismatch> {
         let d = a.degree(s);
         for i in 0..d {
             let Some((t, j)) = a.end(s, i) else {
-                return Err(Mismatch::Unexplored(s, i));
+                return Err(Mismatch::Unexplored(Side::A, s, i));
             };
             let port = (i + r[s]) % d;
             let Some((w, q)) = b.end(f[s], port) else {
-                return Err(Mismatch::Unexplored(f[s], port));
+                return Err(Mismatch::Unexplored(Side::B, f[s], port));
             };
             if t >= n || w >= n {
                 return Err(Mismatch::Edge(s, i, t, j));

@@ -303,9 +303,10 @@ mod tests {
     use super::*;
     use clew::event::Costs;
     use clew::iso::Mismatch;
+    use clew::run::WrongMap;
     use std::time::Duration;
 
-    fn outcome(halt: Option<Halt>, check: Result<(), Mismatch>) -> Outcome {
+    fn outcome(halt: Option<Halt>, check: Result<(), WrongMap>) -> Outcome {
         Outcome {
             costs: Costs::default(),
             hypotheses: 0,
@@ -323,7 +324,7 @@ mod tests {
         let choice = Choice::new("fixed-epsilon", None).unwrap();
         let cases = [
             (
-                outcome(None, Err(Mismatch::Vertices(2, 3))),
+                outcome(None, Err(WrongMap(Mismatch::Vertices(2, 3)))),
                 "the map is WRONG",
             ),
             (

@@ -547,7 +547,7 @@ fn twin_reason(
     }
     let mismatch = match isomorphic(twin, world) {
         Ok(()) => return Err("internal error: the twin is isomorphic to W".into()),
-        Err(m) => m,
+        Err(m) => m.between("twin", "world"),
     };
     if oracle == Oracle::Marker {
         if pebble::alike(world, twin) != Ok(true) {

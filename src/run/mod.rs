@@ -23,7 +23,7 @@ pub struct Outcome {
     /// Why it stopped early, if it did.
     pub halt: Option<Halt>,
     /// The map checked against the world: `Ok` means isomorphic.
-    pub check: Result<(), Mismatch>,
+    pub check: Result<(), WrongMap>,
     pub wall: Duration,
     pub n: usize,
     pub m: usize,
@@ -32,6 +32,17 @@ pub struct Outcome {
 impl Outcome {
     pub fn correct(&self) -> bool {
         self.halt.is_none() && self.check.is_ok()
+    }
+}
+
+/// How a finished map differs from the world, in words that say which
+/// vertex numbers are the map's and which the world's.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct WrongMap(pub Mismatch);
+
+impl std::fmt::Display for WrongMap {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0.between("map", "world"))
     }
 }
 
@@ -60,7 +71,7 @@ pub fn run(
         Err(halt) => (None, Some(halt)),
     };
     let check = match &map {
-        Some(map) => isomorphic(map, world.as_ref()),
+        Some(map) => isomorphic(map, world.as_ref()).map_err(WrongMap),
         None => Ok(()),
     };
     Outcome {

@@ -290,3 +290,38 @@ fn isomorphic_never_panics_on_unvalidated_exchanges() {
         let _ = isomorphic_any_reference(&w, x);
     }
 }
+
+/// A mismatch says whose vertex each number is: the first graph's or the
+/// second's, in the names the caller gives (a run says map and world).
+#[test]
+fn a_mismatch_names_the_graph_of_each_vertex() {
+    use clew::iso::{Mismatch, Side};
+    // Two rooms joined by two corridors, and a map of it with the second
+    // corridor unexplored at both ends.
+    let w = World::from_ports(vec![vec![(1, 0), (1, 1)], vec![(0, 0), (0, 1)]], 0, 0).unwrap();
+    let partial = r#"{"start": 0, "start_port": 0, "vertices": [{"doors": [{"to": 1, "door": 0}, null]}, {"doors": [{"to": 0, "door": 0}, null]}]}"#;
+    let x = Exchange::from_json(partial).unwrap();
+    let m = isomorphic(&x, &w).unwrap_err();
+    assert_eq!(m, Mismatch::Unexplored(Side::A, 0, 1));
+    assert_eq!(
+        m.between("map", "world"),
+        "door 1 of map vertex 0 is unexplored"
+    );
+    let m = isomorphic(&w, &x).unwrap_err();
+    assert_eq!(m, Mismatch::Unexplored(Side::B, 0, 1));
+    assert_eq!(
+        m.between("world", "map"),
+        "door 1 of map vertex 0 is unexplored"
+    );
+    assert_eq!(
+        Mismatch::Vertices(1, 8).between("map", "world"),
+        "the map has 1 vertex, the world 8"
+    );
+    // A run's wrong map is told as the map against the world.
+    let one = r#"{"start": 0, "start_port": 0, "vertices": [{"doors": [null, null]}]}"#;
+    let m = isomorphic(&Exchange::from_json(one).unwrap(), &w).unwrap_err();
+    assert_eq!(
+        clew::run::WrongMap(m).to_string(),
+        "the map has 1 vertex, the world 2"
+    );
+}
