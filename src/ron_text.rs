@@ -24,81 +24,103 @@ pub struct Token {
     pub depth: usize,
 }
 
-/// The tokens of `text`, comments and whitespace left out.
-pub fn tokens(text: &str) -> Vec<Token> {
-    let b = text.as_bytes();
-    let mut out = Vec::new();
-    let mut depth = 0usize;
-    let mut i = 0;
-    while i < b.len() {
-        let start = i;
-        let (kind, body, next) = match b[i] {
-            c if c.is_ascii_whitespace() => {
-                i += 1;
-                continue;
-            }
-            b'/' if b.get(i + 1) == Some(&b'/') => {
-                i = b[i..]
-                    .iter()
-                    .position(|&c| c == b'\n')
-                    .map_or(b.len(), |n| i + n);
-                continue;
-            }
-            b'/' if b.get(i + 1) == Some(&b'*') => {
-                i = skip_block_comment(b, i);
-                continue;
-            }
-            b'"' => {
-                let end = string_end(b, i + 1, 0);
-                (Kind::Str, (i + 1, end), close_quote(b, end, 0))
-            }
-            b'r' if matches!(b.get(i + 1), Some(b'"' | b'#')) => {
-                let hashes = b[i + 1..].iter().take_while(|&&c| c == b'#').count();
-                if b.get(i + 1 + hashes) == Some(&b'"') {
-                    let body = i + 2 + hashes;
-                    let end = string_end(b, body, hashes);
-                    (Kind::Str, (body, end), close_quote(b, end, hashes))
-                } else {
-                    (Kind::Ident, (i, i + 1), i + 1)
-                }
-            }
-            c if c.is_ascii_alphabetic() || c == b'_' => {
-                let end = b[i..]
-                    .iter()
-                    .position(|&c| !(c.is_ascii_alphanumeric() || c == b'_'))
-                    .map_or(b.len(), |n| i + n);
-                (Kind::Ident, (i, end), end)
-            }
-            b'(' | b'[' | b'{' => (Kind::Open, (i, i + 1), i + 1),
-            b')' | b']' | b'}' => (Kind::Close, (i, i + 1), i + 1),
-            b':' => (Kind::Colon, (i, i + 1), i + 1),
-            _ => (Kind::Other, (i, i + 1), i + 1),
-        };
-        if kind == Kind::Close {
-            depth = depth.saturating_sub(1);
-        }
-        out.push(Token {
-            kind,
-            start: if kind == Kind::Str { body.0 } else { start },
-            end: body.1,
-            depth,
-        });
-        if kind == Kind::Open {
-            depth += 1;
-        }
-        i = next;
+/// The tokens of `text`, comments and whitespace left out, one at a time:
+/// an error in a file of millions of tokens is located without holding
+/// them (a list of them took 32 bytes a token, 1 GB for a 30 MB scenario).
+pub fn tokens(text: &str) -> Tokens<'_> {
+    Tokens {
+        b: text.as_bytes(),
+        i: 0,
+        depth: 0,
     }
-    out
 }
 
-/// Identifiers followed by a colon: the fields, with their tokens' indices.
-pub fn fields(text: &str, tokens: &[Token]) -> Vec<(usize, String)> {
-    tokens
-        .windows(2)
-        .enumerate()
-        .filter(|(_, w)| w[0].kind == Kind::Ident && w[1].kind == Kind::Colon)
-        .map(|(i, w)| (i, text[w[0].start..w[0].end].to_string()))
-        .collect()
+/// The lexer's place in the text: see [`tokens`].
+pub struct Tokens<'a> {
+    b: &'a [u8],
+    i: usize,
+    depth: usize,
+}
+
+impl Iterator for Tokens<'_> {
+    type Item = Token;
+
+    fn next(&mut self) -> Option<Token> {
+        let b = self.b;
+        loop {
+            let i = self.i;
+            let c = *b.get(i)?;
+            let (kind, body, next) = match c {
+                c if c.is_ascii_whitespace() => {
+                    self.i += 1;
+                    continue;
+                }
+                b'/' if b.get(i + 1) == Some(&b'/') => {
+                    self.i = b[i..]
+                        .iter()
+                        .position(|&c| c == b'\n')
+                        .map_or(b.len(), |n| i + n);
+                    continue;
+                }
+                b'/' if b.get(i + 1) == Some(&b'*') => {
+                    self.i = skip_block_comment(b, i);
+                    continue;
+                }
+                b'"' => {
+                    let end = string_end(b, i + 1, 0);
+                    (Kind::Str, (i + 1, end), close_quote(b, end, 0))
+                }
+                b'r' if matches!(b.get(i + 1), Some(b'"' | b'#')) => {
+                    let hashes = b[i + 1..].iter().take_while(|&&c| c == b'#').count();
+                    if b.get(i + 1 + hashes) == Some(&b'"') {
+                        let body = i + 2 + hashes;
+                        let end = string_end(b, body, hashes);
+                        (Kind::Str, (body, end), close_quote(b, end, hashes))
+                    } else {
+                        (Kind::Ident, (i, i + 1), i + 1)
+                    }
+                }
+                c if c.is_ascii_alphabetic() || c == b'_' => {
+                    let end = b[i..]
+                        .iter()
+                        .position(|&c| !(c.is_ascii_alphanumeric() || c == b'_'))
+                        .map_or(b.len(), |n| i + n);
+                    (Kind::Ident, (i, end), end)
+                }
+                b'(' | b'[' | b'{' => (Kind::Open, (i, i + 1), i + 1),
+                b')' | b']' | b'}' => (Kind::Close, (i, i + 1), i + 1),
+                b':' => (Kind::Colon, (i, i + 1), i + 1),
+                _ => (Kind::Other, (i, i + 1), i + 1),
+            };
+            if kind == Kind::Close {
+                self.depth = self.depth.saturating_sub(1);
+            }
+            let token = Token {
+                kind,
+                start: if kind == Kind::Str { body.0 } else { i },
+                end: body.1,
+                depth: self.depth,
+            };
+            if kind == Kind::Open {
+                self.depth += 1;
+            }
+            self.i = next;
+            return Some(token);
+        }
+    }
+}
+
+/// Identifiers followed by a colon: the fields, with their tokens, in order.
+pub fn fields(text: &str) -> impl Iterator<Item = (Token, &str)> {
+    let mut tokens = tokens(text).peekable();
+    std::iter::from_fn(move || {
+        loop {
+            let t = tokens.next()?;
+            if t.kind == Kind::Ident && tokens.peek().is_some_and(|n| n.kind == Kind::Colon) {
+                return Some((t, &text[t.start..t.end]));
+            }
+        }
+    })
 }
 
 fn skip_block_comment(b: &[u8], mut i: usize) -> usize {
@@ -179,8 +201,8 @@ mod tests {
     #[test]
     fn skips_strings_and_nested_comments() {
         let text = "A(x: \"a(b\\\"\", /* y: /* z: */ w: */ r#\"q: \"#, v: [1])";
-        let t = tokens(text);
-        let names: Vec<_> = fields(text, &t).into_iter().map(|(_, n)| n).collect();
+        let t: Vec<Token> = tokens(text).collect();
+        let names: Vec<_> = fields(text).map(|(_, n)| n).collect();
         assert_eq!(names, ["x", "v"]);
         let strs: Vec<_> = t
             .iter()
@@ -195,7 +217,8 @@ mod tests {
     #[test]
     fn unterminated_input_does_not_panic() {
         for text in ["\"abc", "r#\"abc", "/* abc", "A(", ")))", "r", "é\"é"] {
-            let _ = tokens(text);
+            let _ = tokens(text).count();
+            let _ = fields(text).count();
         }
     }
 }

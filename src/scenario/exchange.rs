@@ -12,12 +12,14 @@ use serde::{Deserialize, Serialize};
 pub struct Exchange {
     pub start: usize,
     pub start_port: usize,
+    #[serde(deserialize_with = "super::bounded::vertices")]
     pub vertices: Vec<Vertex>,
 }
 
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Vertex {
+    #[serde(deserialize_with = "super::bounded::doors")]
     pub doors: Vec<Option<DoorEnd>>,
 }
 

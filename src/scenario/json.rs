@@ -13,6 +13,13 @@ pub(super) fn looks_like_json(text: &str) -> bool {
     text.trim_start().starts_with('{')
 }
 
+/// Any JSON object, read for whether it has `vertices`, holding nothing
+/// else of it (a `serde_json::Value` of a large file took gigabytes).
+#[derive(serde::Deserialize)]
+struct Probe {
+    vertices: Option<serde::de::IgnoredAny>,
+}
+
 /// The scenario spec of exchange JSON text, named after the file.
 pub(super) fn spec(text: &str, origin: &str) -> Result<Spec, ScenarioError> {
     let fail = |at, message: String| ScenarioError {
@@ -23,8 +30,7 @@ pub(super) fn spec(text: &str, origin: &str) -> Result<Spec, ScenarioError> {
     let x = Exchange::read(text).map_err(|(at, e)| {
         // Well-formed JSON of another shape is most likely a scenario
         // written as JSON, not a damaged exchange file.
-        let other = serde_json::from_str::<serde_json::Value>(text)
-            .is_ok_and(|v| v.get("vertices").is_none());
+        let other = serde_json::from_str::<Probe>(text).is_ok_and(|p| p.vertices.is_none());
         if other {
             fail(
                 Some((1, 1)),

@@ -12,11 +12,8 @@ pub(super) fn field(text: &str, key: &str) -> Option<(usize, usize)> {
 }
 
 fn find(text: &str, key: &str) -> Option<(usize, usize)> {
-    let tokens = ron_text::tokens(text);
-    let (i, _) = ron_text::fields(text, &tokens)
-        .into_iter()
-        .find(|(_, name)| name == key)?;
-    Some(ron_text::line_col(text, tokens[i].start))
+    let (token, _) = ron_text::fields(text).find(|&(_, name)| name == key)?;
+    Some(ron_text::line_col(text, token.start))
 }
 
 #[cfg(test)]

@@ -7,6 +7,7 @@
 //! what to change. No input panics, and sizes are checked before anything
 //! large is allocated.
 
+mod bounded;
 mod build;
 pub mod exchange;
 mod export;

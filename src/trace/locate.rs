@@ -12,17 +12,17 @@ struct Layout {
 }
 
 fn scan(text: &str) -> Layout {
-    let tokens = ron_text::tokens(text);
-    let fields: Vec<(String, usize)> = ron_text::fields(text, &tokens)
-        .into_iter()
-        .filter(|&(i, _)| tokens[i].depth == 1)
-        .map(|(i, name)| (name, tokens[i].start))
+    let fields: Vec<(String, usize)> = ron_text::fields(text)
+        .filter(|(t, _)| t.depth == 1)
+        .map(|(t, name)| (name.to_string(), t.start))
         .collect();
     // The string literals inside the top-level `events: [...]` list.
     let mut strings = Vec::new();
     if let Some(&(_, at)) = fields.iter().find(|(n, _)| n == "events") {
-        let first = tokens.partition_point(|t| t.start <= at);
-        for t in tokens[first..].iter().skip_while(|t| t.kind == Kind::Colon) {
+        let after = ron_text::tokens(text)
+            .skip_while(|t| t.start <= at)
+            .skip_while(|t| t.kind == Kind::Colon);
+        for t in after {
             match t.kind {
                 Kind::Str if t.depth == 2 => strings.push((t.start, t.end)),
                 Kind::Close if t.depth <= 1 => break,

@@ -168,6 +168,61 @@ fn endless_and_huge_inputs_stop_at_the_limit_with_exit_2() {
     assert!(started.elapsed() < Duration::from_secs(10));
 }
 
+/// A large scenario whose mistake is found after parsing is located in
+/// memory of the order of the file: 5 million edges and no rotation, under
+/// a 300 MB address-space limit (the lexer that placed the error once held
+/// every token, 1 GB for these 30 MB). The exchange JSON is held to the
+/// same limit.
+#[test]
+fn a_late_error_in_a_large_scenario_is_located_in_bounded_memory() {
+    let dir = tempfile::tempdir().unwrap();
+    let ron = dir.path().join("big.ron");
+    let mut text = String::from("Scenario(name: \"big\", world: Embedded(edges: [");
+    text.push_str(&"(0,1),".repeat(5_000_000));
+    text.push_str("]))\n");
+    std::fs::write(&ron, &text).unwrap();
+    let json = dir.path().join("big.json");
+    let mut text = String::from("{\"start\": 0, \"start_port\": 0, \"vertices\": [");
+    text.push_str(&"{\"doors\": []},".repeat(4_500_000));
+    text.push_str("{\"doors\": []}]}\n");
+    std::fs::write(&json, &text).unwrap();
+    for (file, want) in [
+        (
+            &ron,
+            "big.ron:1:23: world: an Embedded world needs `positions` or `rotation`",
+        ),
+        (&json, "big.json:1:56000057: more than 4000000 vertices"),
+    ] {
+        let out = Command::new("sh")
+            .arg("-c")
+            .arg(format!(
+                "ulimit -v 300000 && exec {BIN} scenario show \"$0\""
+            ))
+            .arg(file)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{err}");
+        assert!(err.contains(want), "{err}");
+    }
+    // Door ends are capped over the whole file, not per vertex.
+    let mut text = String::from("{\"start\": 0, \"start_port\": 0, \"vertices\": [");
+    for _ in 0..3 {
+        text.push_str("{\"doors\": [");
+        text.push_str(&"null,".repeat(3_000_000));
+        text.push_str("null]},");
+    }
+    text.push_str("{\"doors\": []}]}\n");
+    std::fs::write(&json, &text).unwrap();
+    let out = clew(&["scenario", "show", json.to_str().unwrap()]);
+    assert_eq!(out.code, Some(2), "{}", out.stderr);
+    assert!(
+        out.stderr
+            .contains("more than 8000000 doors in all: a world has at most 4000000 edges"),
+        "{}",
+        out.stderr
+    );
+}
 #[test]
 fn pipes_and_dev_stdin_stay_usable_and_directories_are_refused() {
     let text = std::fs::read(scenario("lattice-4x4.ron")).unwrap();
