@@ -110,3 +110,33 @@ fn usage_errors_are_one_line_and_help_is_not_an_error() {
     assert_eq!(code, 0);
     assert!(out.contains("Usage: clew trace at"), "{out}");
 }
+
+/// docs/MODEL.md is the project's contract as given, so that a reader of the
+/// repository has the rules every count follows (the docs cite its
+/// sections). Where the original sits beside the checkout, as it does where
+/// clew is developed, the copy must be it, byte for byte.
+#[test]
+fn docs_model_is_the_contract_as_given() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let copy = std::fs::read(root.join("docs/MODEL.md")).unwrap();
+    let text = String::from_utf8_lossy(&copy);
+    assert!(
+        text.starts_with("# The model clew simulates\n"),
+        "{text:.80}"
+    );
+    for section in ["## 1. The world", "## 5.", "## 6. The paper's results"] {
+        assert!(text.contains(section), "docs/MODEL.md lacks {section}");
+    }
+    for original in [
+        root.join("../shared/MODEL.md"),
+        "/work/shared/MODEL.md".into(),
+    ] {
+        if let Ok(given) = std::fs::read(&original) {
+            assert!(
+                given == copy,
+                "docs/MODEL.md differs from {}: copy it again",
+                original.display()
+            );
+        }
+    }
+}
