@@ -28,6 +28,13 @@ const MAX_VERTICES: usize = 4096;
 /// Options tried per vertex before giving up: a map that is no lattice
 /// piece fails within it, and a real one mostly needs about one.
 const BUDGET_PER_VERTEX: usize = 20;
+/// A partial map is searched up to this many vertices. Its open faces
+/// prune nothing, so a larger one mostly wanders to the end of its budget
+/// (at 400 vertices: a grid in a third of the updates, up to 60 ms each);
+/// up to here the search finds one in 76-100 % of the updates of the
+/// 10 × 10 lattice with holes, at most 2.4 ms each, where the corner
+/// rounding alone drew 10 % as grids (docs/performance.md, 2026-12-24).
+const PARTIAL_MAX_VERTICES: usize = 100;
 
 /// The grid drawing: corner angles (in the `theta` convention of
 /// `angles`), door directions in radians, and positions.
@@ -50,11 +57,16 @@ pub fn embed(
     prefer: &Dirs,
 ) -> Option<Grid> {
     let n = rot.len();
-    // Only a complete map: its outside is known, and every face's closing
-    // prunes the search. In a partial map the outside may be open or closed
-    // and most choices are free, which left the search to wander.
+    // A complete map's outside is known and every face's closing prunes the
+    // search. In a partial map the outside may be open or closed and most
+    // choices are free: only small ones are searched.
     let complete = !faces.open.iter().any(|&o| o);
-    if n == 0 || n > MAX_VERTICES || !complete || rot.iter().any(|d| d.is_empty() || d.len() > 4) {
+    let size = if complete {
+        MAX_VERTICES
+    } else {
+        PARTIAL_MAX_VERTICES
+    };
+    if n == 0 || n > size || rot.iter().any(|d| d.is_empty() || d.len() > 4) {
         return None;
     }
     for (v, doors) in rot.iter().enumerate() {

@@ -192,6 +192,41 @@ fn complete_lattices_are_exact_grids() {
     }
 }
 
+/// A lattice with holes is drawn as a piece of the grid while the robot
+/// maps it, not only once it is complete: on the 10 × 10 one, at least
+/// three updates in four (measured 76 to 100 %, against 10 % when only
+/// complete maps were searched).
+#[test]
+fn partial_maps_of_a_lattice_with_holes_are_mostly_grids() {
+    let (_, s) = shipped()
+        .into_iter()
+        .find(|(n, _)| n == "holes-10x10")
+        .unwrap();
+    for algo in [
+        "movable-epsilon",
+        "knots-door",
+        "circumference",
+        "knots-greedy",
+    ] {
+        let maps = maps(&s, algo);
+        let mut layout = MapLayout::new();
+        let mut grids = 0;
+        for rot in &maps {
+            let (unit, all) = grid_edges(rot, layout.update(rot));
+            grids += usize::from(unit == all);
+        }
+        println!(
+            "holes-10x10 {algo}: {grids} grids of {} updates",
+            maps.len()
+        );
+        assert!(
+            4 * grids >= 3 * maps.len(),
+            "{algo}: {grids} grid drawings in {} updates",
+            maps.len()
+        );
+    }
+}
+
 /// Mean distance a vertex already drawn moves from one augmentation to the
 /// next, in edge lengths.
 fn mean_shift(name: &str, algo: &str) -> f64 {
@@ -214,13 +249,14 @@ fn mean_shift(name: &str, algo: &str) -> f64 {
 #[test]
 fn drawn_vertices_move_little_per_augmentation() {
     // Lattices stay grids as they grow; maps with holes still jump where a
-    // closing face shows a guessed corner wrong (measured 0.8 to 1.0).
+    // closing face shows a guessed corner wrong (measured 0.33 to 0.66, and
+    // 0.74 to 1.12 before partial maps were searched for grid drawings).
     for (name, bound) in [
         ("lattice-8x8", 0.1),
         ("lattice-20x20", 0.1),
-        ("default", 1.2),
+        ("default", 0.8),
         ("office", 0.2),
-        ("holes-10x10", 1.2),
+        ("holes-10x10", 0.7),
     ] {
         for algo in ["movable-epsilon", "knots-door"] {
             let shift = mean_shift(name, algo);
