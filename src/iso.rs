@@ -63,7 +63,8 @@ impl<S: Storage> Ports for Map<S> {
 pub enum Mismatch {
     /// a has .0 vertices, b .1.
     Vertices(usize, usize),
-    /// a's vertex .0 of degree .1 is matched with b's vertex .2 of degree .3.
+    /// a's vertex .0 of degree .1 meets, in its place, b's vertex .2 of
+    /// degree .3.
     Degree(usize, usize, usize, usize),
     /// Door .2 of vertex .1 of one side is unexplored.
     Unexplored(Side, usize, usize),
@@ -95,7 +96,7 @@ impl Mismatch {
                 format!("the {a} has {x} {noun}, the {b} {y}")
             }
             Mismatch::Degree(v, d, w, e) => format!(
-                "{a} vertex {v} has degree {d}, but {b} vertex {w}, its match, has degree {e}"
+                "{a} vertex {v} has degree {d}, but {b} vertex {w} in its place has degree {e}"
             ),
             Mismatch::Unexplored(side, v, p) => {
                 let of = if side == Side::A { a } else { b };

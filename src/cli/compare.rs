@@ -14,7 +14,7 @@ const BUFFER: usize = 1 << 14;
 
 #[derive(Args, Debug)]
 pub struct CompareArgs {
-    /// The scenario file (RON), e.g. scenarios/holes-10x10.ron.
+    /// The scenario file (RON, or the exchange JSON), e.g. scenarios/holes-10x10.ron.
     pub scenario: PathBuf,
     /// The two algorithms: --algo A --algo B (the same one twice is allowed,
     /// e.g. bounded with two lengths).

@@ -13,7 +13,7 @@ it reaches and chooses doors relative to the door it came in by, so its experien
 (vertex, entry port) state; the answer comes from partition refinement on those states of both \
 worlds. It prints either \"indistinguishable\" with the reason, or the shortest walk of relative \
 doors after which the robot senses different degrees.\n\n\
-A world is a scenario file (.ron) or a shorthand: cycle:N (the cycle C_N) or lattice:RxC (a full \
+A world is a scenario file (.ron, or exchange .json) or a shorthand: cycle:N (the cycle C_N) or lattice:RxC (a full \
 R × C lattice). The start is the scenario's start vertex and hidden start reference port \
 (vertex 0, port 0 for the shorthands); --from changes it. Without an oracle the robot never learns \
 which door its start reference is, so --any-port compares every start door of A with every start \

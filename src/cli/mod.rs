@@ -1,6 +1,7 @@
 //! The command line (clap derive). Each subcommand lives in its own file.
 
 mod algos;
+mod check_log;
 mod compare;
 mod distinguish;
 mod experiment;

@@ -1,7 +1,7 @@
 //! `--robot CMD` and its options, shared by `run`, `step` and `compare`, and
 //! `clew robot check`.
 
-use super::Failure;
+use super::{Failure, check_log};
 use clap::Args;
 use clew::algo::Choice;
 use clew::remote::{Options, Remote, Stderr};
@@ -131,7 +131,7 @@ pub struct CheckArgs {
     #[arg(long, value_name = "FILE")]
     pub robot_log: Option<PathBuf>,
     /// Overwrite an existing --robot-log file.
-    #[arg(long)]
+    #[arg(long, requires = "robot_log")]
     pub force: bool,
 }
 
@@ -157,7 +157,7 @@ fn worlds(dir: Option<&Path>) -> Result<Worlds, Failure> {
         Ok(entries) => {
             let mut paths: Vec<PathBuf> = entries
                 .filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|p| p.extension().is_some_and(|x| x == "ron"))
+                .filter(|p| p.extension().is_some_and(|x| x == "ron" || x == "json"))
                 .collect();
             paths.sort();
             for p in paths {
@@ -249,7 +249,7 @@ fn check(args: CheckArgs) -> super::CliResult {
     let (choice, remote) = robot
         .choice(args.length, Stderr::Collect, args.force)?
         .expect("a command");
-    let mut log = Log::default();
+    let mut log = check_log::Log::default();
     // The built-in whose oracle the robot carries, as the baseline.
     let builtin = (choice.algorithm.name != clew::algo::NO_ORACLE.name)
         .then(|| Choice::new(choice.algorithm.name, args.length).ok())
@@ -280,7 +280,7 @@ fn check(args: CheckArgs) -> super::CliResult {
             Some(args.max_crossings),
             &mut clew::body::NullSink,
         );
-        let said = log.add(name, &world, remote.take_log().unwrap_or_default());
+        let last_line = log.add(name, &world, remote.take_log().unwrap_or_default());
         let base = builtin.as_ref().map(|b| {
             clew::run::run(
                 &world,
@@ -349,16 +349,12 @@ fn check(args: CheckArgs) -> super::CliResult {
         } else {
             bad += 1;
         }
-        // Quoted where it may say why (a crash, an exception), not where
-        // the robot only repeats the fault clew told it.
-        let said = match said {
-            Some(last) if !ok && !verdict.contains(after_label(&last)) => {
-                format!("; its stderr ends: {}", clew::text::echo(&last))
-            }
+        let quoted = match last_line {
+            Some(last) if !ok => check_log::quote(&last, out.halt.as_ref()),
             _ => String::new(),
         };
         println!(
-            "{} {} (n={}, m={}): {verdict}{beside}{twin_note}{said}",
+            "{} {} (n={}, m={}): {verdict}{beside}{twin_note}{quoted}",
             if ok { "ok  " } else { "FAIL" },
             clew::text::echo(name),
             world.n(),
@@ -367,10 +363,10 @@ fn check(args: CheckArgs) -> super::CliResult {
     }
     println!("{good} passed, {bad} failed");
     match &args.robot_log {
-        Some(path) => write_log(path, &log.text, args.force)?,
-        None if log.worlds > 0 => eprintln!(
+        Some(path) => write_log(path, log.text(), args.force)?,
+        None if log.worlds() > 0 => eprintln!(
             "clew: note: the robot wrote to its stderr in {} of {} worlds; --robot-log FILE keeps it",
-            log.worlds,
+            log.worlds(),
             worlds.len()
         ),
         None => {}
@@ -382,53 +378,6 @@ fn check(args: CheckArgs) -> super::CliResult {
         )));
     }
     Ok(())
-}
-
-/// The robot's stderr over a conformance run, each world's under a header,
-/// kept to [`LOG_LIMIT`] bytes in all.
-#[derive(Default)]
-struct Log {
-    text: Vec<u8>,
-    /// Worlds whose run wrote to stderr.
-    worlds: usize,
-    cut: bool,
-}
-
-/// The most of the robot's stderr a conformance run keeps, as a single
-/// run's `--robot-log` does (`clew::remote`).
-const LOG_LIMIT: usize = 16 << 20;
-
-impl Log {
-    /// Adds one world's stderr; returns its last line, if it wrote any.
-    fn add(&mut self, name: &str, world: &clew::world::World, bytes: Vec<u8>) -> Option<String> {
-        let text = String::from_utf8_lossy(&bytes);
-        let last = text.lines().rev().find(|l| !l.trim().is_empty())?;
-        self.worlds += 1;
-        let header = format!("== {name} (n={}, m={}) ==\n", world.n(), world.m());
-        let room = LOG_LIMIT.saturating_sub(self.text.len());
-        let body = header.len() + bytes.len() + usize::from(!bytes.ends_with(b"\n"));
-        if body <= room {
-            self.text.extend_from_slice(header.as_bytes());
-            self.text.extend_from_slice(&bytes);
-            if !bytes.ends_with(b"\n") {
-                self.text.push(b'\n');
-            }
-        } else if !self.cut {
-            self.cut = true;
-            self.text
-                .extend_from_slice(b"== clew: the log stops here, at 16 MiB ==\n");
-        }
-        Some(last.trim().to_string())
-    }
-}
-
-/// A stderr line without its leading label (`clew_robot.Fault: `,
-/// `Error: `), to tell a repeated fault from news.
-fn after_label(line: &str) -> &str {
-    match line.split_once(": ") {
-        Some((label, rest)) if !label.contains(' ') => rest,
-        _ => line,
-    }
 }
 
 fn b_name(b: &Option<Choice>) -> String {

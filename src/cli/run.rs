@@ -17,7 +17,7 @@ use std::path::{Path, PathBuf};
 
 #[derive(Args, Debug)]
 pub struct RunArgs {
-    /// The scenario file (RON).
+    /// The scenario file (RON, or the exchange JSON).
     pub scenario: PathBuf,
     /// The algorithm (see `clew algos`); or give --robot CMD.
     #[arg(long, required_unless_present = "robot", conflicts_with = "robot")]

@@ -17,7 +17,7 @@ const BUFFER: usize = 1 << 14;
 
 #[derive(Args, Debug)]
 pub struct StepArgs {
-    /// The scenario file (RON), e.g. scenarios/lattice-4x4.ron.
+    /// The scenario file (RON, or the exchange JSON), e.g. scenarios/lattice-4x4.ron.
     pub scenario: PathBuf,
     /// The algorithm (default: movable-epsilon where available).
     #[arg(long, conflicts_with = "robot")]

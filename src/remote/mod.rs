@@ -10,16 +10,19 @@
 //! - [`oracle`]: which oracle `--oracle NAME` gives, and its rules.
 //! - [`message`]: the protocol's messages.
 //! - [`process`]: the child process, its pipes, timeouts and kill.
+//! - [`stderr_log`]: what is kept of the robot's stderr.
 //! - [`session`]: the exchange, action by action.
 
 pub mod message;
 pub mod oracle;
 pub mod process;
 mod session;
+pub mod stderr_log;
 
 pub use message::VERSION;
 pub use oracle::Oracle;
 pub use process::Stderr;
+pub use stderr_log::LOG_LIMIT;
 
 use crate::algo::{Choice, External, Map, Params, Program};
 use crate::body::{Halt, Robot};

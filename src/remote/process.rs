@@ -10,6 +10,7 @@
 //! what a shell command started, and a Ctrl-C meant for the stepper does
 //! not reach the robot.
 
+use super::stderr_log::Kept;
 use std::io::{Read, Write};
 use std::os::fd::AsRawFd;
 use std::os::unix::process::{CommandExt, ExitStatusExt};
@@ -32,10 +33,7 @@ pub enum PipeFault {
 }
 
 /// The robot's stderr so far, and the signal that its pipe has closed.
-type Log = (Arc<Mutex<Vec<u8>>>, Receiver<()>);
-
-/// Keeps at most this much of the robot's stderr for `--robot-log`.
-const LOG_LIMIT: usize = 16 << 20;
+type Log = (Arc<Mutex<Kept>>, Receiver<()>);
 
 pub struct Child {
     child: std::process::Child,
@@ -131,7 +129,7 @@ impl Child {
         let stdin = child.stdin.take().expect("piped");
         let stdout = child.stdout.take().expect("piped");
         let log = child.stderr.take().map(|mut err| {
-            let kept = Arc::new(Mutex::new(Vec::new()));
+            let kept = Arc::new(Mutex::new(Kept::default()));
             let (closed, on_close) = std::sync::mpsc::channel();
             let sink = Arc::clone(&kept);
             // Detached: a process that escaped the group may hold the pipe
@@ -145,8 +143,7 @@ impl Child {
                         break;
                     }
                     if let Ok(mut kept) = sink.lock() {
-                        let room = LOG_LIMIT.saturating_sub(kept.len());
-                        kept.extend_from_slice(&chunk[..n.min(room)]);
+                        kept.push(&chunk[..n]);
                     }
                 }
                 let _ = closed.send(());
@@ -310,7 +307,7 @@ impl Child {
         self.kill();
         let (kept, closed) = self.log.take()?;
         let _ = closed.recv_timeout(Duration::from_secs(1));
-        kept.lock().ok().map(|mut k| std::mem::take(&mut *k))
+        kept.lock().ok().map(|mut k| k.take())
     }
 }
 

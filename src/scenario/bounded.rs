@@ -10,9 +10,10 @@ use std::cell::Cell;
 use std::marker::PhantomData;
 
 thread_local! {
-    /// Door ends the exchange being read may still list: set when its
-    /// `vertices` list begins, so one budget covers every vertex's doors.
-    static DOORS_LEFT: Cell<usize> = const { Cell::new(0) };
+    /// Door ends the exchange being read may still list: set while its
+    /// `vertices` list is read, so one budget covers every vertex's doors;
+    /// `None` (a vertex read on its own) is no budget.
+    static DOORS_LEFT: Cell<Option<usize>> = const { Cell::new(None) };
 }
 
 /// The `vertices` list: at most `MAX_VERTICES`, with `2 × MAX_VERTICES`
@@ -22,14 +23,17 @@ where
     D: Deserializer<'de>,
     T: Deserialize<'de>,
 {
-    DOORS_LEFT.with(|left| left.set(2 * MAX_VERTICES));
-    d.deserialize_seq(Capped {
+    // Restored after, so that nothing outside this list reads its budget.
+    let outer = DOORS_LEFT.replace(Some(2 * MAX_VERTICES));
+    let read = d.deserialize_seq(Capped {
         take: |taken| taken < MAX_VERTICES,
         too_many: || {
             format!("more than {MAX_VERTICES} vertices: a world has at most {MAX_VERTICES}")
         },
         kind: PhantomData,
-    })
+    });
+    DOORS_LEFT.set(outer);
+    read
 }
 
 /// A vertex's `doors` list, drawn from the budget of its exchange.
@@ -39,14 +43,13 @@ where
     T: Deserialize<'de>,
 {
     d.deserialize_seq(Capped {
-        take: |_| {
-            DOORS_LEFT.with(|left| match left.get() {
-                0 => false,
-                n => {
-                    left.set(n - 1);
-                    true
-                }
-            })
+        take: |_| match DOORS_LEFT.get() {
+            None => true,
+            Some(0) => false,
+            Some(n) => {
+                DOORS_LEFT.set(Some(n - 1));
+                true
+            }
         },
         too_many: || {
             format!(

@@ -82,6 +82,10 @@ impl Exchange {
             // serde_json ends its message with the place, given apart here.
             let place = format!(" at line {} column {}", e.line(), e.column());
             let message = message.strip_suffix(&place).unwrap_or(&message);
+            // A file over a world's size has the right form: no reminder.
+            if message.starts_with("more than ") {
+                return (Some((e.line(), e.column())), message.to_string());
+            }
             (
                 Some((e.line(), e.column())),
                 format!(

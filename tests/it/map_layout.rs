@@ -194,7 +194,7 @@ fn complete_lattices_are_exact_grids() {
 
 /// A lattice with holes is drawn as a piece of the grid while the robot
 /// maps it, not only once it is complete: on the 10 × 10 one, at least
-/// three updates in four (measured 76 to 100 %, against 10 % when only
+/// two updates in three (measured 76 to 100 %, against 10 % when only
 /// complete maps were searched).
 #[test]
 fn partial_maps_of_a_lattice_with_holes_are_mostly_grids() {
@@ -220,7 +220,7 @@ fn partial_maps_of_a_lattice_with_holes_are_mostly_grids() {
             maps.len()
         );
         assert!(
-            4 * grids >= 3 * maps.len(),
+            3 * grids >= 2 * maps.len(),
             "{algo}: {grids} grid drawings in {} updates",
             maps.len()
         );

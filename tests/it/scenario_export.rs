@@ -299,6 +299,18 @@ fn exchange_json_reads_back_as_the_same_world_and_a_map_as_its_twin() {
     assert!(twins >= 50, "{twins}");
 }
 
+/// The exchange's door budget covers one `vertices` list: a vertex read on
+/// its own, before or after a whole exchange, has none to run out of.
+#[test]
+fn a_vertex_reads_alone_before_and_after_an_exchange() {
+    use clew::exchange::Vertex;
+    let one = r#"{"doors": [null, {"to": 0, "door": 0}]}"#;
+    assert!(serde_json::from_str::<Vertex>(one).is_ok());
+    let _ = json("office");
+    assert!(serde_json::from_str::<Vertex>(one).is_ok());
+    assert_eq!(json("office"), json("office"));
+}
+
 #[test]
 fn cli_reads_exchange_json_and_refuses_a_partial_map_by_name() {
     let dir = tempfile::tempdir().unwrap();

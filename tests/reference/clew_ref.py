@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Independent reference implementation of the clew model (/work/shared/MODEL.md).
+"""Independent reference implementation of the clew model (docs/MODEL.md).
 
 Written from MODEL.md and the paper only, never from the Rust code, so that the
 two implementations can be compared crossing for crossing.
