@@ -93,46 +93,75 @@ impl Exchange {
                 ),
             )
         })?;
-        x.validate().map_err(|e| (None, e))?;
+        x.check()
+            .map_err(|(v, e)| (v.and_then(|v| vertex_at(text, v)), e))?;
         Ok(x)
     }
 
     /// Checks what [`Exchange::from_json`] promises.
     pub fn validate(&self) -> Result<(), String> {
+        self.check().map_err(|(_, e)| e)
+    }
+
+    /// [`Exchange::validate`], with the vertex a door error is at.
+    fn check(&self) -> Result<(), (Option<usize>, String)> {
         let n = self.vertices.len();
         if n == 0 {
-            return Err("`vertices` is empty; a world or map has at least one vertex".into());
+            return Err((
+                None,
+                "`vertices` is empty; a world or map has at least one vertex".into(),
+            ));
         }
         if self.start >= n {
-            return Err(format!(
-                "start {} is out of range: there are {n} vertices (0..{n})",
-                self.start
+            return Err((
+                None,
+                format!(
+                    "start {} is out of range: there are {n} vertices (0..{n})",
+                    self.start
+                ),
             ));
         }
         let d0 = self.vertices[self.start].doors.len();
         if (d0 > 0 && self.start_port >= d0) || (d0 == 0 && self.start_port != 0) {
-            return Err(format!(
-                "start_port {} is out of range: the start vertex has {d0} doors",
-                self.start_port
+            return Err((
+                Some(self.start),
+                format!(
+                    "start_port {} is out of range: the start vertex has {d0} doors",
+                    self.start_port
+                ),
             ));
         }
         for (v, vertex) in self.vertices.iter().enumerate() {
             for (p, d) in vertex.doors.iter().enumerate() {
                 let Some(d) = d else { continue };
                 let Some(back) = self.vertices.get(d.to).and_then(|w| w.doors.get(d.door)) else {
-                    return Err(format!(
-                        "vertex {v} door {p} leads to vertex {} door {}, which does not exist",
-                        d.to, d.door
+                    return Err((
+                        Some(v),
+                        format!(
+                            "vertex {v} door {p} leads to vertex {} door {}, which does not exist",
+                            d.to, d.door
+                        ),
                     ));
                 };
                 if *back != Some(DoorEnd { to: v, door: p }) || (d.to, d.door) == (v, p) {
-                    return Err(format!(
-                        "vertex {v} door {p} leads to vertex {} door {}, which does not lead back",
-                        d.to, d.door
+                    return Err((
+                        Some(v),
+                        format!(
+                            "vertex {v} door {p} leads to vertex {} door {}, which does not lead back",
+                            d.to, d.door
+                        ),
                     ));
                 }
             }
         }
         Ok(())
     }
+}
+
+/// Where vertex `v` is written in exchange JSON text: its `"doors"` key, the
+/// v-th in the text (the form has no string but its keys, and `doors` is
+/// one vertex's).
+pub fn vertex_at(text: &str, v: usize) -> Option<(usize, usize)> {
+    let (at, _) = text.match_indices("\"doors\"").nth(v)?;
+    Some(crate::ron_text::line_col(text, at))
 }

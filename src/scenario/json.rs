@@ -43,7 +43,7 @@ pub(super) fn spec(text: &str, origin: &str) -> Result<Spec, ScenarioError> {
     for (v, vertex) in x.vertices.iter().enumerate() {
         if let Some(p) = vertex.doors.iter().position(Option::is_none) {
             return Err(fail(
-                None,
+                super::exchange::vertex_at(text, v),
                 format!(
                     "vertex {v} door {p} is unexplored (`null`): a world has every door explored; this is a partial map, which cannot be a world"
                 ),

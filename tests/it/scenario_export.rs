@@ -338,7 +338,7 @@ fn cli_reads_exchange_json_and_refuses_a_partial_map_by_name() {
   {"doors": [{"to": 1, "door": 0}]},
   {"doors": [{"to": 0, "door": 0}, null]}
 ]}"#,
-            "partial.json: vertex 1 door 1 is unexplored (`null`)",
+            "partial.json:3:4: vertex 1 door 1 is unexplored (`null`)",
         ),
         (
             "bad.json",
