@@ -8,8 +8,10 @@
 //!
 //! What prunes it: a closed face of four edges is a unit square (every grid
 //! 4-cycle is), so its corners turn 90°; and no two vertices share a point.
-//! The previous drawing's directions are tried first, so that a drawing
-//! that stays consistent does not change as the map grows.
+//! The previous grid drawing is kept where the map has not changed, and
+//! searched again only near the change (`repair`), so that a drawing that
+//! stays consistent does not move as the map grows; elsewhere its corners
+//! are tried first.
 
 use super::faces::Faces;
 use super::map::Rotation;
@@ -28,13 +30,21 @@ const MAX_VERTICES: usize = 4096;
 /// Options tried per vertex before giving up: a map that is no lattice
 /// piece fails within it, and a real one mostly needs about one.
 const BUDGET_PER_VERTEX: usize = 20;
-/// A partial map is searched up to this many vertices. Its open faces
-/// prune nothing, so a larger one mostly wanders to the end of its budget
-/// (at 400 vertices: a grid in a third of the updates, up to 60 ms each);
-/// up to here the search finds one in 76-100 % of the updates of the
-/// 10 × 10 lattice with holes, at most 2.4 ms each, where the corner
-/// rounding alone drew 10 % as grids (docs/performance.md, 2026-12-24).
+/// A partial map that the last drawing's repair does not fit is searched
+/// whole up to this many vertices. Its open faces prune nothing, so a
+/// larger one mostly wanders to the end of its budget (at 400 vertices: a
+/// grid in a third of the updates, up to 60 ms each); up to here the search
+/// finds one in 76-100 % of the updates of the 10 × 10 lattice with holes,
+/// at most 2.4 ms each (docs/performance.md, 2026-12-24).
 const PARTIAL_MAX_VERTICES: usize = 100;
+
+/// The last grid drawing is repaired only while at most this many vertices
+/// have changed since, two augmentations' worth. Once a repair has failed,
+/// the changes pile up and each later one would search longer for less
+/// (on the 20 × 20 lattice with holes: 4 times the layout time for no more
+/// grids), so the map keeps the corner rounding until it is small or
+/// complete again.
+const REPAIR_MAX_CHANGED: usize = 4;
 
 /// The grid drawing: corner angles (in the `theta` convention of
 /// `angles`), door directions in radians, and positions.
@@ -43,30 +53,105 @@ pub struct Grid {
     pub theta: Vec<f64>,
     pub turtle: Vec<Vec<f64>>,
     pub pos: Vec<P>,
+    /// The face taken for the outside (`None`: an open one).
+    pub outer: Option<usize>,
+}
+
+/// The last grid drawing: the map it drew, its door directions and
+/// positions, and a corner of the face it took for the outside.
+#[derive(Clone, Debug, Default)]
+pub struct Prior {
+    pub rot: Rotation,
+    pub dirs: Dirs,
+    pub pos: Vec<P>,
+    outside: Option<usize>,
+}
+
+impl Prior {
+    pub fn new(rot: &Rotation, faces: &Faces, grid: &Grid) -> Prior {
+        Prior {
+            rot: rot.clone(),
+            dirs: grid.dirs.clone(),
+            pos: grid.pos.clone(),
+            outside: grid
+                .outer
+                .and_then(|f| faces.face.iter().position(|&g| g == f)),
+        }
+    }
+
+    /// A grid drawing found otherwise (the corner rounding), from its door
+    /// directions in radians (as `Grid::turtle`) and positions.
+    pub fn drawn(
+        rot: &Rotation,
+        faces: &Faces,
+        turtle: &[Vec<f64>],
+        pos: &[P],
+        outer: Option<usize>,
+    ) -> Prior {
+        let compass = |a: f64| ((FRAC_PI_2 - a) / FRAC_PI_2).round().rem_euclid(4.0) as u8;
+        let grid = Grid {
+            dirs: turtle
+                .iter()
+                .map(|k| k.iter().map(|&a| compass(a)).collect())
+                .collect(),
+            theta: Vec::new(),
+            turtle: Vec::new(),
+            pos: pos.to_vec(),
+            outer,
+        };
+        Prior::new(rot, faces, &grid)
+    }
+
+    /// Whether vertex v is as the last grid drew it: same doors, joined to
+    /// the same places.
+    fn kept(&self, rot: &Rotation, v: usize) -> bool {
+        self.rot.get(v) == Some(&rot[v])
+            && self.dirs.get(v).is_some_and(|k| k.len() == rot[v].len())
+    }
+
+    /// The faces that may be the outside now, likeliest first: the last
+    /// grid's outside if it is still closed (a face is never opened), else
+    /// none (the outside has stubs); then each closed face through a
+    /// changed vertex, since the edge that closed it may have closed the
+    /// outside.
+    fn outsides(&self, rot: &Rotation, faces: &Faces) -> Vec<Option<usize>> {
+        // Corners are numbered by vertex, so a kept corner keeps its number.
+        let kept = self
+            .outside
+            .filter(|&c| c < faces.face.len())
+            .map(|c| faces.face[c])
+            .filter(|&f| !faces.open[f]);
+        let new = (0..faces.count())
+            .filter(|&f| !faces.open[f] && Some(f) != kept)
+            .filter(|&f| faces.walk[f].iter().any(|&v| !self.kept(rot, v)));
+        // The longest first: an outside is long.
+        let mut new: Vec<usize> = new.collect();
+        new.sort_by_key(|&f| std::cmp::Reverse(faces.len[f]));
+        std::iter::once(kept)
+            .chain(new.into_iter().take(2).map(Some))
+            .collect()
+    }
+}
+
+/// Whether `embed` searches this map whole when the last drawing cannot be
+/// repaired: a complete map, or a partial one up to `PARTIAL_MAX_VERTICES`.
+pub fn searched_whole(rot: &Rotation, faces: &Faces) -> bool {
+    rot.len() <= PARTIAL_MAX_VERTICES || !faces.open.iter().any(|&o| o)
 }
 
 /// The map as a unit grid drawing, if it has one within the budget.
 /// `outer` is the face taken for the outside; `hint` gives corner turns to
-/// try first (a rounding such as `snap` finds, in radians), and `prefer` the
-/// last drawing's directions.
+/// try first (a rounding such as `snap` finds, in radians), and `prior` the
+/// last grid drawing, kept where the map has not changed since.
 pub fn embed(
     rot: &Rotation,
     faces: &Faces,
     outer: Option<usize>,
     hint: Option<&[f64]>,
-    prefer: &Dirs,
+    prior: &Prior,
 ) -> Option<Grid> {
     let n = rot.len();
-    // A complete map's outside is known and every face's closing prunes the
-    // search. In a partial map the outside may be open or closed and most
-    // choices are free: only small ones are searched.
-    let complete = !faces.open.iter().any(|&o| o);
-    let size = if complete {
-        MAX_VERTICES
-    } else {
-        PARTIAL_MAX_VERTICES
-    };
-    if n == 0 || n > size || rot.iter().any(|d| d.is_empty() || d.len() > 4) {
+    if n == 0 || n > MAX_VERTICES || rot.iter().any(|d| d.is_empty() || d.len() > 4) {
         return None;
     }
     for (v, doors) in rot.iter().enumerate() {
@@ -81,7 +166,6 @@ pub fn embed(
     }
     // Every vertex must be reached from vertex 0 for the search to place it.
     bfs(rot)?;
-    let budget = BUDGET_PER_VERTEX * n + 500;
     let hint: Vec<u8> = match hint {
         Some(h) => h
             .iter()
@@ -89,7 +173,143 @@ pub fn embed(
             .collect(),
         None => Vec::new(),
     };
-    attempt(rot, faces, outer, &hint, prefer, budget)
+    if let Some(grid) = repair(rot, faces, &hint, prior) {
+        return Some(grid);
+    }
+    // A complete map's outside is known and every face's closing prunes the
+    // search. In a partial map the outside may be open or closed and most
+    // choices are free: only small ones are searched.
+    if !searched_whole(rot, faces) {
+        return None;
+    }
+    let mut budget = BUDGET_PER_VERTEX * n + 500;
+    attempt(rot, faces, outer, &hint, &prior.dirs, None, &mut budget)
+}
+
+/// The last drawing kept where the map has not changed. Its corners are
+/// kept everywhere but near the change, and the vertices near it are
+/// searched, nearest first: those on the old paths that each new edge
+/// closes into a cycle (or, for a new vertex, between its neighbour and
+/// the vertex already drawn where it would go), since a bend that the new
+/// edge contradicts lies on such a path; then everything within r edges of
+/// them, for r = 1, 2, 4, .... Searching all of a large partial map instead
+/// wanders: its open faces prune nothing.
+fn repair(rot: &Rotation, faces: &Faces, hint: &[u8], prior: &Prior) -> Option<Grid> {
+    let n = rot.len();
+    let changed: Vec<bool> = (0..n).map(|v| !prior.kept(rot, v)).collect();
+    let count = changed.iter().filter(|&&c| c).count();
+    if count == n || count > REPAIR_MAX_CHANGED {
+        return None;
+    }
+    let mut dist: Vec<Option<u32>> = changed.iter().map(|&c| c.then_some(0)).collect();
+    for v in suspects(rot, prior) {
+        dist[v] = Some(0);
+    }
+    let mut queue: VecDeque<usize> = (0..n).filter(|&v| dist[v].is_some()).collect();
+    while let Some(v) = queue.pop_front() {
+        let d = dist[v].expect("queued with a distance");
+        for &(w, _) in rot[v].iter().flatten() {
+            if dist[w].is_none() {
+                dist[w] = Some(d + 1);
+                queue.push_back(w);
+            }
+        }
+    }
+    // All the attempts together search no more than one search of the whole
+    // map would.
+    let mut left = BUDGET_PER_VERTEX * n + 500;
+    for outer in prior.outsides(rot, faces) {
+        let mut r = 0;
+        while left > 0 {
+            let free: Vec<bool> = dist.iter().map(|d| d.is_some_and(|d| d <= r)).collect();
+            let count = free.iter().filter(|&&f| f).count();
+            if count == n {
+                break;
+            }
+            let mut budget = (n + BUDGET_PER_VERTEX * count + 500).min(left);
+            left -= budget;
+            let got = attempt(
+                rot,
+                faces,
+                outer,
+                hint,
+                &prior.dirs,
+                Some(&free),
+                &mut budget,
+            );
+            left += budget;
+            if got.is_some() {
+                return got;
+            }
+            r = if r == 0 { 1 } else { 2 * r };
+        }
+    }
+    None
+}
+
+/// The vertices of the old paths that the new edges close into cycles:
+/// for an edge between two old vertices, a shortest old path between them;
+/// for a new vertex, between its old neighbour and the old vertex drawn
+/// where it would go, if one is.
+fn suspects(rot: &Rotation, prior: &Prior) -> Vec<usize> {
+    let old = prior.rot.len().min(rot.len());
+    let at: HashMap<(i64, i64), usize> = prior
+        .pos
+        .iter()
+        .enumerate()
+        .map(|(v, p)| ((p.0.round() as i64, p.1.round() as i64), v))
+        .collect();
+    let mut out = Vec::new();
+    for (v, doors) in rot.iter().enumerate().take(old) {
+        for (i, door) in doors.iter().enumerate() {
+            let Some((w, _)) = *door else { continue };
+            if prior.rot[v][i].is_some() {
+                continue;
+            }
+            let other = if w < old {
+                Some(w)
+            } else {
+                // Where the last drawing would put the new vertex.
+                let (x, y) = step(prior.dirs[v][i]);
+                let p = prior.pos[v];
+                at.get(&(
+                    p.0.round() as i64 + i64::from(x),
+                    p.1.round() as i64 + i64::from(y),
+                ))
+                .copied()
+            };
+            if let Some(w) = other {
+                out.extend(old_path(&prior.rot, v, w));
+            }
+        }
+    }
+    out
+}
+
+/// A shortest path from `from` to `to` in the old map, both ends included
+/// (empty when they are not joined there).
+fn old_path(rot: &Rotation, from: usize, to: usize) -> Vec<usize> {
+    let mut parent: Vec<Option<usize>> = vec![None; rot.len()];
+    parent[from] = Some(from);
+    let mut queue = VecDeque::from([from]);
+    while let Some(v) = queue.pop_front() {
+        if v == to {
+            let mut path = vec![to];
+            let mut x = to;
+            while x != from {
+                x = parent[x].expect("reached");
+                path.push(x);
+            }
+            return path;
+        }
+        for &(w, _) in rot[v].iter().flatten() {
+            if parent[w].is_none() {
+                parent[w] = Some(v);
+                queue.push_back(w);
+            }
+        }
+    }
+    Vec::new()
 }
 
 /// One search, with `outer` as the outside.
@@ -99,7 +319,8 @@ fn attempt(
     outer: Option<usize>,
     hint: &[u8],
     prefer: &Dirs,
-    budget: usize,
+    free: Option<&[bool]>,
+    budget: &mut usize,
 ) -> Option<Grid> {
     let n = rot.len();
     // What each closed face's corners must turn in all, and the least and
@@ -127,6 +348,7 @@ fn attempt(
         rot,
         faces,
         prefer,
+        free,
         dirs: rot.iter().map(|d| vec![UNSET; d.len()]).collect(),
         want: rot.iter().map(|d| vec![UNSET; d.len()]).collect(),
         pos: vec![None; n],
@@ -139,14 +361,15 @@ fn attempt(
         seen_in,
         hint,
         trail: Vec::new(),
-        budget,
+        budget: *budget,
     };
     s.pos[0] = Some((0, 0));
     s.at.insert((0, 0), 0);
     // Door 0 of vertex 0 points north, as in `angles::door_directions`.
     s.want[0][0] = 0;
     let ok = s.place();
-    ok.then(|| s.finish())
+    *budget = s.budget;
+    ok.then(|| s.finish(outer))
 }
 
 /// Vertices in breadth-first order from vertex 0 along joined doors; `None`
@@ -180,6 +403,8 @@ struct Search<'a> {
     rot: &'a Rotation,
     faces: &'a Faces,
     prefer: &'a Dirs,
+    /// Which vertices may leave their `prefer` directions (`None`: all).
+    free: Option<&'a [bool]>,
     dirs: Dirs,
     /// The direction a door must have, set by the neighbour it leads to.
     want: Dirs,
@@ -304,9 +529,15 @@ impl Search<'_> {
             };
             out.sort_by_key(off);
         }
-        if let Some(p) = self.prefer.get(v).filter(|p| p.len() == d)
-            && let Some(i) = out.iter().position(|k| k == p)
-        {
+        // The previous drawing's corners, not its compass directions: a bend
+        // set right turns all beyond it, and they keep their shape.
+        let prefer = self.prefer.get(v).filter(|p| p.len() == d);
+        let same = |k: &Vec<u8>| prefer.is_some_and(|p| (0..d).all(|i| turn(k, i) == turn(p, i)));
+        if self.free.is_some_and(|free| !free[v]) {
+            out.retain(same);
+            return out;
+        }
+        if let Some(i) = out.iter().position(same) {
             let k = out.remove(i);
             out.insert(0, k);
         }
@@ -428,7 +659,7 @@ impl Search<'_> {
         }
     }
 
-    fn finish(self) -> Grid {
+    fn finish(self, outer: Option<usize>) -> Grid {
         let angle = |k: u8| FRAC_PI_2 - f64::from(k) * FRAC_PI_2;
         let mut theta = vec![0.0; self.faces.face.len()];
         for (v, k) in self.dirs.iter().enumerate() {
@@ -455,6 +686,7 @@ impl Search<'_> {
             theta,
             turtle,
             pos,
+            outer,
         }
     }
 }

@@ -39,9 +39,9 @@ pub struct MapLayout {
     /// The last right-angle corners that made an exact grid: the next
     /// rounding keeps to them, so guesses at the frontier do not flip.
     right: Vec<f64>,
-    /// The last grid drawing's door directions: the next search tries them
-    /// first.
-    grid: lattice::Dirs,
+    /// The last grid drawing: the next search keeps it where the map has not
+    /// changed.
+    grid: lattice::Prior,
     /// The last smooth ideal drawing: each update's fit starts from it.
     fit_smooth: Vec<P>,
 }
@@ -69,27 +69,45 @@ impl MapLayout {
         // Right angles first (a lattice piece as an exact grid), else the
         // smooth angles.
         let mut tries = Vec::new();
-        let snapped = snap(rot, &faces, outer, &prior);
-        if let Some(grid) = lattice::embed(rot, &faces, outer, snapped.as_deref(), &self.grid) {
-            self.right = grid.theta.clone();
-            self.grid = grid.dirs;
-            tries.push((grid.theta, grid.turtle, grid.pos));
-        } else if let Some(right) = snapped {
-            let turtle = door_directions(rot, &faces, &right);
-            // An exact grid has every edge unit and along its doors: the
-            // tree's positions already are that drawing when it exists (a
-            // least-squares fit could only return them), so no solve.
-            let ideal = tree_positions(rot, &turtle);
-            if unit_edges(&shape.edges, &ideal) {
-                self.right = right.clone();
-                tries.push((right, turtle, ideal));
-            }
-        }
         let ok = |t: &(Vec<f64>, Vec<Vec<f64>>, Vec<P>)| {
             !planar || plane::acceptable(&shape.edges, &shape.order, &t.2)
         };
+        // The rounding's drawing when it is a grid: an exact grid has every
+        // edge unit and along its doors, and the tree's positions already
+        // are that drawing when it exists (a least-squares fit could only
+        // return them), so no solve.
+        let snapped = snap(rot, &faces, outer, &prior);
+        let rounded = snapped.clone().and_then(|right| {
+            let turtle = door_directions(rot, &faces, &right);
+            let ideal = tree_positions(rot, &turtle);
+            unit_edges(&shape.edges, &ideal).then_some((right, turtle, ideal))
+        });
+        let rounded_grid = rounded.as_ref().is_some_and(ok);
+        // A large partial map is searched only where the rounding fails:
+        // elsewhere the search would find the same drawing again, at a cost
+        // (a tenth more time an update on the 20 × 20 lattice).
+        let search = !rounded_grid || lattice::searched_whole(rot, &faces);
+        let found = search
+            .then(|| lattice::embed(rot, &faces, outer, snapped.as_deref(), &self.grid))
+            .flatten();
+        // Whether the first try is clean, where that is known already (a
+        // crossing check costs a tenth of an update on the 20 × 20 lattice).
+        let mut first_ok = None;
+        if let Some(grid) = found {
+            self.right = grid.theta.clone();
+            self.grid = lattice::Prior::new(rot, &faces, &grid);
+            tries.push((grid.theta, grid.turtle, grid.pos));
+        } else if let Some((right, turtle, ideal)) = rounded {
+            self.right = right.clone();
+            if rounded_grid {
+                self.grid = lattice::Prior::drawn(rot, &faces, &turtle, &ideal, outer);
+            }
+            first_ok = Some(rounded_grid);
+            tries.push((right, turtle, ideal));
+        }
         // The smooth drawing only when the grid one will not do.
-        let mut clean = tries.first().is_some_and(ok).then_some(0);
+        let first_ok = first_ok.unwrap_or_else(|| tries.first().is_some_and(ok));
+        let mut clean = first_ok.then_some(0);
         if clean.is_none() {
             let turtle = door_directions(rot, &faces, &smooth);
             let ideal = fit_positions(rot, &turtle, &self.fit_smooth);

@@ -32,9 +32,16 @@ fn shipped() -> Vec<(String, Scenario)> {
 /// The map after each augmentation of a complete run of `algo`.
 fn maps(s: &Scenario, algo: &str) -> Vec<Rotation> {
     let info = ALGORITHMS.iter().find(|a| a.name == algo).unwrap();
-    let choice = Choice::new(algo, info.takes_length.then_some(4)).unwrap();
+    maps_of(
+        s,
+        &Choice::new(algo, info.takes_length.then_some(4)).unwrap(),
+    )
+}
+
+fn maps_of(s: &Scenario, choice: &Choice) -> Vec<Rotation> {
+    let algo = choice.label();
     let mut events: Vec<Event> = Vec::new();
-    let out = run(&s.world, &choice, None, &mut events);
+    let out = run(&s.world, choice, None, &mut events);
     assert!(out.correct(), "{algo} on {}", s.spec.name);
     let mut obs: Observer = Observer::new(Arc::clone(&s.world), choice.string());
     let mut maps = vec![obs.map().rotation()];
@@ -194,8 +201,9 @@ fn complete_lattices_are_exact_grids() {
 
 /// A lattice with holes is drawn as a piece of the grid while the robot
 /// maps it, not only once it is complete: on the 10 × 10 one, at least
-/// two updates in three (measured 76 to 100 %, against 10 % when only
-/// complete maps were searched).
+/// four updates in five (measured 89 to 100 %, against 10 % when only
+/// complete maps were searched and 76 to 100 % before the last drawing
+/// was repaired rather than searched anew).
 #[test]
 fn partial_maps_of_a_lattice_with_holes_are_mostly_grids() {
     let (_, s) = shipped()
@@ -209,54 +217,89 @@ fn partial_maps_of_a_lattice_with_holes_are_mostly_grids() {
         "knots-greedy",
     ] {
         let maps = maps(&s, algo);
-        let mut layout = MapLayout::new();
-        let mut grids = 0;
-        for rot in &maps {
-            let (unit, all) = grid_edges(rot, layout.update(rot));
-            grids += usize::from(unit == all);
-        }
+        let (grids, _) = drawn(&maps);
         println!(
             "holes-10x10 {algo}: {grids} grids of {} updates",
             maps.len()
         );
         assert!(
-            3 * grids >= 2 * maps.len(),
+            5 * grids >= 4 * maps.len(),
             "{algo}: {grids} grid drawings in {} updates",
             maps.len()
         );
     }
 }
 
+/// Past the size where a partial map is searched whole, the last grid
+/// drawing is repaired near each change: a string search with a short
+/// string, which maps one neighbourhood after another, keeps the 20 × 20
+/// lattice with holes a grid throughout, and its vertices where they were
+/// (measured: every one of 483 updates a grid, a mean shift of 0.006 edge
+/// lengths; 171 grids and 0.42 before repairs).
+#[test]
+fn a_large_lattice_with_holes_stays_a_grid_by_repairs() {
+    let (_, s) = shipped()
+        .into_iter()
+        .find(|(n, _)| n == "holes-20x20")
+        .unwrap();
+    let choice = Choice::new("bounded", Some(8)).unwrap();
+    let maps = maps_of(&s, &choice);
+    assert!(
+        maps.last().unwrap().len() > 300,
+        "past the whole-map search"
+    );
+    let (grids, shift) = drawn(&maps);
+    println!(
+        "holes-20x20 bounded: {grids} grids of {}, shift {shift:.3}",
+        maps.len()
+    );
+    assert!(
+        20 * grids >= 19 * maps.len(),
+        "{grids} grids of {}",
+        maps.len()
+    );
+    assert!(shift < 0.1, "vertices move {shift:.3} per augmentation");
+}
+
 /// Mean distance a vertex already drawn moves from one augmentation to the
 /// next, in edge lengths.
 fn mean_shift(name: &str, algo: &str) -> f64 {
     let (_, s) = shipped().into_iter().find(|(n, _)| n == name).unwrap();
-    let maps = maps(&s, algo);
+    drawn(&maps(&s, algo)).1
+}
+
+/// Lays out each map in turn as the stepper does: how many of the drawings
+/// are grids, and the mean distance a vertex already drawn moves from one
+/// to the next.
+fn drawn(maps: &[Rotation]) -> (usize, f64) {
     let mut layout = MapLayout::new();
     let mut before: Vec<(f64, f64)> = Vec::new();
-    let (mut total, mut count) = (0.0, 0);
-    for rot in &maps {
+    let (mut grids, mut total, mut count) = (0, 0.0, 0);
+    for rot in maps {
         let pos = layout.update(rot);
+        let (unit, all) = grid_edges(rot, pos);
+        grids += usize::from(unit == all);
         for (a, b) in before.iter().zip(pos) {
             total += ((a.0 - b.0).powi(2) + (a.1 - b.1).powi(2)).sqrt();
             count += 1;
         }
         before = pos.to_vec();
     }
-    total / count.max(1) as f64
+    (grids, total / count.max(1) as f64)
 }
 
 #[test]
 fn drawn_vertices_move_little_per_augmentation() {
     // Lattices stay grids as they grow; maps with holes still jump where a
-    // closing face shows a guessed corner wrong (measured 0.33 to 0.66, and
-    // 0.74 to 1.12 before partial maps were searched for grid drawings).
+    // closing face shows a guessed corner wrong (measured 0.27 to 0.66;
+    // 0.33 to 0.66 before the last grid was repaired, and 0.74 to 1.12
+    // before partial maps were searched for grid drawings).
     for (name, bound) in [
         ("lattice-8x8", 0.1),
         ("lattice-20x20", 0.1),
         ("default", 0.8),
         ("office", 0.2),
-        ("holes-10x10", 0.7),
+        ("holes-10x10", 0.45),
     ] {
         for algo in ["movable-epsilon", "knots-door"] {
             let shift = mean_shift(name, algo);
