@@ -265,6 +265,7 @@ fn check(args: CheckArgs) -> super::CliResult {
     worlds.extend(twins.into_iter().map(|(_, w)| w));
     let mut crossings: Vec<Option<u64>> = Vec::new();
     let (mut good, mut bad) = (0, 0);
+    let mut unrunnable = None;
     println!(
         "robot check: `{}` with --oracle {}, {} worlds",
         clew::text::echo(&args.command),
@@ -360,6 +361,22 @@ fn check(args: CheckArgs) -> super::CliResult {
             world.n(),
             world.m()
         );
+        // A command the shell cannot run fails every world the same way.
+        if !ok && remote.unrunnable() {
+            unrunnable = Some(worlds.len() - k - 1);
+            break;
+        }
+    }
+    if let Some(left) = unrunnable {
+        if let Some(path) = &args.robot_log {
+            write_log(path, log.text(), args.force)?;
+        }
+        return Err(Failure::input(format!(
+            "robot check: the command `{}` could not be run (the shell exited before the robot \
+             sent anything, as for a missing or non-executable program), so the other {left} \
+             worlds were not tried: check the command",
+            clew::text::echo(&args.command)
+        )));
     }
     println!("{good} passed, {bad} failed");
     match &args.robot_log {

@@ -75,6 +75,8 @@ pub struct Remote {
     fitted: std::sync::atomic::AtomicUsize,
     /// The robot's stderr from the last run, when collected.
     log: Mutex<Option<Vec<u8>>>,
+    /// Whether the last run's command could not be run at all.
+    unrunnable: std::sync::atomic::AtomicBool,
 }
 
 impl Remote {
@@ -107,14 +109,23 @@ impl Remote {
     pub fn take_log(&self) -> Option<Vec<u8>> {
         self.log.lock().ok()?.take()
     }
+
+    /// Whether the last run's command could not be run at all: the shell
+    /// exited 127 (not found) or 126 (not executable) before the robot sent
+    /// anything, so no other world would go better.
+    pub fn unrunnable(&self) -> bool {
+        self.unrunnable.load(std::sync::atomic::Ordering::Relaxed)
+    }
 }
 
 impl External for Remote {
     fn run(&self, robot: &mut Robot, _: Params) -> Result<Map, Halt> {
-        let (result, log) = session::run(self, robot);
+        let (result, ending) = session::run(self, robot);
         if let Ok(mut slot) = self.log.lock() {
-            *slot = log;
+            *slot = ending.log;
         }
+        self.unrunnable
+            .store(ending.unrunnable, std::sync::atomic::Ordering::Relaxed);
         result
     }
 }
@@ -140,6 +151,7 @@ pub fn choice(
         options,
         fitted: std::sync::atomic::AtomicUsize::new(0),
         log: Mutex::new(None),
+        unrunnable: std::sync::atomic::AtomicBool::new(false),
     });
     let program = Program {
         name: name.unwrap_or("robot").to_string(),

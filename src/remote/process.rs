@@ -323,6 +323,7 @@ pub fn status_text(status: Option<ExitStatus>) -> String {
     match status {
         Some(s) => match (s.code(), s.signal()) {
             (Some(127), _) => "exit status 127: command not found?".into(),
+            (Some(126), _) => "exit status 126: not executable?".into(),
             (Some(c), _) => format!("exit status {c}"),
             (None, Some(sig)) => format!("killed by signal {sig}"),
             _ => "an unknown status".into(),

@@ -20,12 +20,27 @@ enum Next {
     End(Result<Map, Halt>),
 }
 
-/// Runs the robot to its end; returns the result and the collected stderr.
-pub(super) fn run(remote: &Remote, robot: &mut Robot) -> (Result<Map, Halt>, Option<Vec<u8>>) {
+/// How one run ended, beside its result.
+pub(super) struct Ending {
+    /// The robot's stderr, when collected.
+    pub log: Option<Vec<u8>>,
+    /// The shell could not run the command at all (exit status 126, not
+    /// executable, or 127, not found) and the robot sent nothing.
+    pub unrunnable: bool,
+}
+
+/// Runs the robot to its end.
+pub(super) fn run(remote: &Remote, robot: &mut Robot) -> (Result<Map, Halt>, Ending) {
     let o = &remote.options;
     let mut child = match Child::spawn(&remote.command, o.stderr, remote.max_line()) {
         Ok(c) => c,
-        Err(e) => return (Err(Halt::Fault(e)), None),
+        Err(e) => {
+            let ending = Ending {
+                log: None,
+                unrunnable: true,
+            };
+            return (Err(Halt::Fault(e)), ending);
+        }
     };
     let mut s = Session {
         remote,
@@ -42,9 +57,14 @@ pub(super) fn run(remote: &Remote, robot: &mut Robot) -> (Result<Map, Halt>, Opt
             ..Answer::default()
         });
     }
-    child.finish(GRACE);
-    let log = child.take_log();
-    (result, log)
+    let spoke = s.line > 0;
+    let status = child.finish(GRACE);
+    let code = status.and_then(|st| st.code());
+    let ending = Ending {
+        log: child.take_log(),
+        unrunnable: !spoke && matches!(code, Some(126 | 127)),
+    };
+    (result, ending)
 }
 
 struct Session<'a> {

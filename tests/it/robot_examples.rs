@@ -242,6 +242,47 @@ fn robot_check_passes_the_dfs_robot_and_fails_a_wrong_one() {
     assert!(String::from_utf8_lossy(&rule.stdout).contains("PROTOCOL OR RULE VIOLATION: line 1"));
 }
 
+/// A command the shell cannot run (not found: 127, not executable: 126)
+/// fails every world the same way before the robot says anything, so the
+/// check stops at the first, as bad input; a robot that runs and then
+/// crashes is still checked on every world (the test below).
+#[test]
+fn robot_check_stops_at_a_command_that_cannot_be_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let none = dir.path().join("none");
+    std::fs::create_dir(&none).unwrap();
+    let script = dir.path().join("robot.sh");
+    std::fs::write(&script, "#!/bin/sh\necho '{}'\n").unwrap();
+    let missing = dir.path().join("no-such-robot");
+    for (command, status) in [
+        (missing.to_str().unwrap(), "exit status 127"),
+        (script.to_str().unwrap(), "exit status 126"),
+    ] {
+        let out = clew(&[
+            "robot",
+            "check",
+            command,
+            "--oracle",
+            "knots-door",
+            "--scenarios",
+            none.to_str().unwrap(),
+        ]);
+        let (text, err) = (
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr),
+        );
+        assert_eq!(out.status.code(), Some(2), "{text}{err}");
+        let fails: Vec<&str> = text.lines().filter(|l| l.starts_with("FAIL")).collect();
+        assert_eq!(fails.len(), 1, "{text}");
+        assert!(fails[0].contains(status), "{}", fails[0]);
+        assert!(!text.contains(" passed, "), "{text}");
+        assert!(
+            err.contains("could not be run") && err.contains("the other 17 worlds were not tried"),
+            "{err}"
+        );
+    }
+}
+
 /// `robot check` keeps the robot's stderr off the terminal: a failing
 /// world's line quotes its last line, `--robot-log` keeps it all under a
 /// header per world, and an existing log is not overwritten without
