@@ -361,8 +361,9 @@ fn check(args: CheckArgs) -> super::CliResult {
             world.n(),
             world.m()
         );
-        // A command the shell cannot run fails every world the same way.
-        if !ok && remote.unrunnable() {
+        // A command the shell cannot run fails every world the same way;
+        // one that ran before is judged world by world.
+        if k == 0 && !ok && remote.unrunnable() && worlds.len() > 1 {
             unrunnable = Some(worlds.len() - k - 1);
             break;
         }
@@ -371,7 +372,7 @@ fn check(args: CheckArgs) -> super::CliResult {
         if let Some(path) = &args.robot_log {
             write_log(path, log.text(), args.force)?;
         }
-        return Err(Failure::input(format!(
+        return Err(Failure::fault(format!(
             "robot check: the command `{}` could not be run (the shell exited before the robot \
              sent anything, as for a missing or non-executable program), so the other {left} \
              worlds were not tried: check the command",

@@ -35,15 +35,16 @@ const BUDGET_PER_VERTEX: usize = 20;
 /// larger one mostly wanders to the end of its budget (at 400 vertices: a
 /// grid in a third of the updates, up to 60 ms each); up to here the search
 /// finds one in 76-100 % of the updates of the 10 × 10 lattice with holes,
-/// at most 2.4 ms each (docs/performance.md, 2026-12-24).
+/// at most 2.4 ms each, and 3.4 ms with a failed repair before it
+/// (docs/performance.md, 2026-12-24).
 const PARTIAL_MAX_VERTICES: usize = 100;
 
 /// The last grid drawing is repaired only while at most this many vertices
 /// have changed since, two augmentations' worth. Once a repair has failed,
 /// the changes pile up and each later one would search longer for less
 /// (on the 20 × 20 lattice with holes: 4 times the layout time for no more
-/// grids), so the map keeps the corner rounding until it is small or
-/// complete again.
+/// grids), so the map keeps the corner rounding until a rounding or the
+/// completed map gives a grid again.
 const REPAIR_MAX_CHANGED: usize = 4;
 
 /// The grid drawing: corner angles (in the `theta` convention of
@@ -88,7 +89,6 @@ impl Prior {
         pos: &[P],
         outer: Option<usize>,
     ) -> Prior {
-        let compass = |a: f64| ((FRAC_PI_2 - a) / FRAC_PI_2).round().rem_euclid(4.0) as u8;
         let grid = Grid {
             dirs: turtle
                 .iter()
@@ -111,9 +111,9 @@ impl Prior {
 
     /// The faces that may be the outside now, likeliest first: the last
     /// grid's outside if it is still closed (a face is never opened), else
-    /// none (the outside has stubs); then each closed face through a
-    /// changed vertex, since the edge that closed it may have closed the
-    /// outside.
+    /// none (the outside has stubs); then the two longest closed faces
+    /// through a changed vertex, since the edge that closed one may have
+    /// closed the outside.
     fn outsides(&self, rot: &Rotation, faces: &Faces) -> Vec<Option<usize>> {
         // Corners are numbered by vertex, so a kept corner keeps its number.
         let kept = self
@@ -215,18 +215,21 @@ fn repair(rot: &Rotation, faces: &Faces, hint: &[u8], prior: &Prior) -> Option<G
             }
         }
     }
-    // All the attempts together search no more than one search of the whole
-    // map would.
+    // All the attempts of a repair together search no more than one search
+    // of the whole map would.
     let mut left = BUDGET_PER_VERTEX * n + 500;
     for outer in prior.outsides(rot, faces) {
-        let mut r = 0;
+        let (mut r, mut last) = (0, None);
         while left > 0 {
             let free: Vec<bool> = dist.iter().map(|d| d.is_some_and(|d| d <= r)).collect();
-            let count = free.iter().filter(|&&f| f).count();
-            if count == n {
+            let searched = free.iter().filter(|&&f| f).count();
+            // The whole map is `embed`'s to search; a ring that adds nothing
+            // (nothing changed, or the rest is not joined) ends the widening.
+            if searched == n || last == Some(searched) {
                 break;
             }
-            let mut budget = (n + BUDGET_PER_VERTEX * count + 500).min(left);
+            last = Some(searched);
+            let mut budget = (n + BUDGET_PER_VERTEX * searched + 500).min(left);
             left -= budget;
             let got = attempt(
                 rot,
@@ -241,7 +244,7 @@ fn repair(rot: &Rotation, faces: &Faces, hint: &[u8], prior: &Prior) -> Option<G
             if got.is_some() {
                 return got;
             }
-            r = if r == 0 { 1 } else { 2 * r };
+            r = if r == 0 { 1 } else { r.saturating_mul(2) };
         }
     }
     None
@@ -257,7 +260,7 @@ fn suspects(rot: &Rotation, prior: &Prior) -> Vec<usize> {
         .pos
         .iter()
         .enumerate()
-        .map(|(v, p)| ((p.0.round() as i64, p.1.round() as i64), v))
+        .map(|(v, &p)| (cell(p), v))
         .collect();
     let mut out = Vec::new();
     for (v, doors) in rot.iter().enumerate().take(old) {
@@ -271,12 +274,8 @@ fn suspects(rot: &Rotation, prior: &Prior) -> Vec<usize> {
             } else {
                 // Where the last drawing would put the new vertex.
                 let (x, y) = step(prior.dirs[v][i]);
-                let p = prior.pos[v];
-                at.get(&(
-                    p.0.round() as i64 + i64::from(x),
-                    p.1.round() as i64 + i64::from(y),
-                ))
-                .copied()
+                let (px, py) = cell(prior.pos[v]);
+                at.get(&(px + i64::from(x), py + i64::from(y))).copied()
             };
             if let Some(w) = other {
                 out.extend(old_path(&prior.rot, v, w));
@@ -443,6 +442,21 @@ fn turn(k: &[u8], i: usize) -> u8 {
         0 => 4,
         t => t,
     }
+}
+
+/// The grid point a drawn position stands on.
+fn cell(p: P) -> (i64, i64) {
+    (p.0.round() as i64, p.1.round() as i64)
+}
+
+/// A compass direction (0 north, clockwise) as an angle in radians (x
+/// east, y north), and back.
+fn angle(k: u8) -> f64 {
+    FRAC_PI_2 - f64::from(k) * FRAC_PI_2
+}
+
+fn compass(a: f64) -> u8 {
+    ((FRAC_PI_2 - a) / FRAC_PI_2).round().rem_euclid(4.0) as u8
 }
 
 fn step(k: u8) -> (i32, i32) {
@@ -660,7 +674,6 @@ impl Search<'_> {
     }
 
     fn finish(self, outer: Option<usize>) -> Grid {
-        let angle = |k: u8| FRAC_PI_2 - f64::from(k) * FRAC_PI_2;
         let mut theta = vec![0.0; self.faces.face.len()];
         for (v, k) in self.dirs.iter().enumerate() {
             let d = k.len();

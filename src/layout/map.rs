@@ -83,9 +83,9 @@ impl MapLayout {
             unit_edges(&shape.edges, &ideal).then_some((right, turtle, ideal))
         });
         let rounded_grid = rounded.as_ref().is_some_and(ok);
-        // A large partial map is searched only where the rounding fails:
-        // elsewhere the search would find the same drawing again, at a cost
-        // (a tenth more time an update on the 20 × 20 lattice).
+        // A large partial map that the rounding draws as a grid is taken as
+        // it is, as it was before repairs: searching it too cost a tenth
+        // more time an update on the 20 × 20 lattice.
         let search = !rounded_grid || lattice::searched_whole(rot, &faces);
         let found = search
             .then(|| lattice::embed(rot, &faces, outer, snapped.as_deref(), &self.grid))

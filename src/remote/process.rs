@@ -318,12 +318,22 @@ impl Drop for Child {
     }
 }
 
+/// What `sh -c` exits with when it cannot run the command at all.
+const NOT_FOUND: i32 = 127;
+const NOT_EXECUTABLE: i32 = 126;
+
+/// Whether an exit code is the shell's "could not run it" (the robot itself
+/// may exit so too, but then it did not start as a robot either).
+pub fn shell_could_not_run(code: i32) -> bool {
+    code == NOT_FOUND || code == NOT_EXECUTABLE
+}
+
 /// An exit status in words: `exit status 3`, `killed by signal 9`.
 pub fn status_text(status: Option<ExitStatus>) -> String {
     match status {
         Some(s) => match (s.code(), s.signal()) {
-            (Some(127), _) => "exit status 127: command not found?".into(),
-            (Some(126), _) => "exit status 126: not executable?".into(),
+            (Some(NOT_FOUND), _) => "exit status 127: command not found?".into(),
+            (Some(NOT_EXECUTABLE), _) => "exit status 126: not executable?".into(),
             (Some(c), _) => format!("exit status {c}"),
             (None, Some(sig)) => format!("killed by signal {sig}"),
             _ => "an unknown status".into(),

@@ -35,9 +35,11 @@ pub(super) fn run(remote: &Remote, robot: &mut Robot) -> (Result<Map, Halt>, End
     let mut child = match Child::spawn(&remote.command, o.stderr, remote.max_line()) {
         Ok(c) => c,
         Err(e) => {
+            // `sh` itself did not start (no process, no memory): that may
+            // pass, so it is not a verdict on the command.
             let ending = Ending {
                 log: None,
-                unrunnable: true,
+                unrunnable: false,
             };
             return (Err(Halt::Fault(e)), ending);
         }
@@ -62,7 +64,7 @@ pub(super) fn run(remote: &Remote, robot: &mut Robot) -> (Result<Map, Halt>, End
     let code = status.and_then(|st| st.code());
     let ending = Ending {
         log: child.take_log(),
-        unrunnable: !spoke && matches!(code, Some(126 | 127)),
+        unrunnable: !spoke && code.is_some_and(super::process::shell_could_not_run),
     };
     (result, ending)
 }

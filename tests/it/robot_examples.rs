@@ -244,8 +244,9 @@ fn robot_check_passes_the_dfs_robot_and_fails_a_wrong_one() {
 
 /// A command the shell cannot run (not found: 127, not executable: 126)
 /// fails every world the same way before the robot says anything, so the
-/// check stops at the first, as bad input; a robot that runs and then
-/// crashes is still checked on every world (the test below).
+/// check stops at the first, as a robot fault (as `clew run` calls it); a
+/// robot that runs and then crashes is still checked on every world (the
+/// test below).
 #[test]
 fn robot_check_stops_at_a_command_that_cannot_be_run() {
     let dir = tempfile::tempdir().unwrap();
@@ -271,7 +272,7 @@ fn robot_check_stops_at_a_command_that_cannot_be_run() {
             String::from_utf8_lossy(&out.stdout),
             String::from_utf8_lossy(&out.stderr),
         );
-        assert_eq!(out.status.code(), Some(2), "{text}{err}");
+        assert_eq!(out.status.code(), Some(3), "{text}{err}");
         let fails: Vec<&str> = text.lines().filter(|l| l.starts_with("FAIL")).collect();
         assert_eq!(fails.len(), 1, "{text}");
         assert!(fails[0].contains(status), "{}", fails[0]);
