@@ -62,9 +62,9 @@ pub struct Grid {
 /// positions, and a corner of the face it took for the outside.
 #[derive(Clone, Debug, Default)]
 pub struct Prior {
-    pub rot: Rotation,
-    pub dirs: Dirs,
-    pub pos: Vec<P>,
+    rot: Rotation,
+    dirs: Dirs,
+    pos: Vec<P>,
     outside: Option<usize>,
 }
 
