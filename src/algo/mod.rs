@@ -18,6 +18,7 @@ mod knots;
 mod knots_door;
 mod knots_greedy;
 mod knots_vertex;
+mod legs;
 mod marker;
 mod movable_epsilon;
 mod movable_epsilon_plus;

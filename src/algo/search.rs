@@ -130,6 +130,14 @@ impl Search {
         self.grow(map, root, |_, _| false);
     }
 
+    /// The vertices the last search discovered, in discovery order, each
+    /// with its distance from the root.
+    pub fn discovered(&self) -> impl Iterator<Item = (usize, u32)> + '_ {
+        self.queue
+            .iter()
+            .map(|&v| (v as usize, self.seen[v as usize].dist))
+    }
+
     /// The depth of `v` in the last search, if it reached v.
     pub fn depth(&self, v: usize) -> Option<u32> {
         self.seen

@@ -45,6 +45,7 @@
 //! the segment along e (at most n in all).
 
 use super::candidates::Candidates;
+use super::legs::Legs;
 use super::nav::wrap;
 use super::search::Search;
 use super::{Map, Pose};
@@ -83,6 +84,7 @@ pub(super) fn run_with(robot: &mut Robot, length: Option<u32>, rules: Rules) -> 
         length,
         rules,
         search: Search::new(),
+        legs: Legs::new(),
         candidates: Candidates::new(),
     };
     while !dfs.map.u_is_empty() {
@@ -103,6 +105,8 @@ struct Dfs {
     length: Option<u32>,
     rules: Rules,
     search: Search,
+    /// The tour legs of the last tours, told of every augmentation.
+    legs: Legs,
     /// The candidates a tour has yet to visit (kept to reuse its buffer).
     candidates: Candidates,
 }
@@ -165,6 +169,7 @@ impl Dfs {
     /// Non-loop augmentation: v_u, where the robot stands entered by e, is new.
     fn new_vertex(&mut self, robot: &Robot, e: Half) {
         let v = self.map.add_vertex(e, robot.degree());
+        self.legs.sync(&self.map);
         self.stack.push(v);
         self.on_stack.push(true);
         self.pose = Pose { at: v, ref_door: 0 };
@@ -224,14 +229,16 @@ impl Dfs {
         // `of` candidates, so no last search of all S to learn that none
         // is left.
         for _ in 0..of {
-            let y = self
-                .search
-                .nearest(&self.map, self.pose.at, |v| self.candidates.is_left(v))
+            let candidates = &self.candidates;
+            let (y, path) = self
+                .legs
+                .nearest(&mut self.search, &self.map, self.pose.at, |v| {
+                    candidates.is_left(v)
+                })
                 .expect("a candidate is left");
             self.candidates.visited(y);
             robot.note(Event::Visit { v: y as u32 })?;
-            self.search
-                .go_to(robot, &self.map, &mut self.pose, y, Intent::Validate)?;
+            self.pose.walk(robot, &self.map, path, Intent::Validate)?;
             if let Some(c) = robot.free_end_here() {
                 return self.found(robot, e, c);
             }
@@ -262,6 +269,7 @@ impl Dfs {
         let other = Half::new(y, self.pose.absolute(&self.map, c));
         robot.note(Event::Loop { e, other })?;
         self.map.join(e, other);
+        self.legs.sync(&self.map);
         if !self.on_stack[y] && !self.map.has_open(y) {
             self.off_string -= 1;
         }
@@ -369,6 +377,7 @@ impl Dfs {
         robot.note(Event::Recognise { v: other.v })?;
         robot.note(Event::Loop { e, other })?;
         self.map.join(e, other);
+        self.legs.sync(&self.map);
         if !self.map.u_is_empty() {
             robot.rewind()?;
             self.pose = Pose {
