@@ -42,10 +42,14 @@ pub struct Legs {
     /// The map followed, its edit count and |S| when last brought up to date.
     edition: Option<(u64, u64)>,
     n: usize,
-    /// Per map vertex: the edit counts of the last loop augmentation that
-    /// joined it and of the last non-loop one that gave it a new neighbour.
-    joined: Vec<u64>,
-    grown: Vec<u64>,
+    /// Augmentations followed while a leg was kept, and per map vertex the
+    /// number of the last loop augmentation that joined it and of the last
+    /// non-loop one that gave it a new neighbour. 32 bits, as everything
+    /// here: the memo is read between the map's own tables, and its size
+    /// is what it costs in cache.
+    count: u32,
+    joined: Vec<u32>,
+    grown: Vec<u32>,
     /// Per map vertex: its leg in `legs`, if one was found from it.
     from: Vec<u32>,
     legs: Vec<Leg>,
@@ -63,8 +67,9 @@ pub struct Legs {
 
 #[derive(Clone, Copy, Debug)]
 struct Leg {
-    /// Found at this edit count of the map.
-    made: u64,
+    /// Found after this many augmentations followed (`count`).
+    made: u32,
+    from: u32,
     to: u32,
     /// The vertices before `to`, r crossings away, from `vertices[at..]`:
     /// `deep` of them within r - 2, then `shell` at r - 1, then `rim` at r
@@ -79,18 +84,6 @@ struct Leg {
 }
 
 impl Leg {
-    /// No leg: it never holds.
-    const NONE: Leg = Leg {
-        made: u64::MAX,
-        to: 0,
-        at: 0,
-        deep: 0,
-        shell: 0,
-        rim: 0,
-        path: 0,
-        steps: 0,
-    };
-
     fn len(&self) -> usize {
         (self.deep + self.shell + self.rim) as usize
     }
@@ -104,12 +97,16 @@ impl Leg {
     }
 }
 
-/// The most the memo holds, in vertices and steps, per vertex of S (plus
-/// room for small maps): 64 bytes a vertex at most, about what the map
-/// itself takes, where a hub's leaves could each remember a leg over all
-/// the others. Past it every leg is forgotten and the memo starts again.
+/// The most the memo keeps, in vertices, per vertex of S (plus room for
+/// small maps): with the dead entries, at most about 128 bytes a vertex,
+/// where a hub's leaves could each remember a leg over all the others.
+/// Past it every leg is forgotten and the memo starts again.
 const ROOM_PER_VERTEX: usize = 16;
 const ROOM: usize = 1 << 16;
+
+/// Dead entries the tables may hold beyond the live ones before they are
+/// compacted (few in the tests, so that they compact often).
+const SLACK: usize = if cfg!(test) { 8 } else { 1024 };
 
 impl Legs {
     pub fn new() -> Legs {
@@ -128,20 +125,26 @@ impl Legs {
     fn catch_up(&mut self, map: &Map) {
         let (identity, edits) = map.edition();
         let n = map.n();
-        if self.joined.len() < n {
-            self.joined.resize(n, 0);
-            self.grown.resize(n, 0);
-            self.from.resize(n, NONE);
-        }
         match self.edition {
             Some((i, before)) if i == identity && before == edits => {}
+            // No leg to keep yet: a leg found later was found after this.
+            Some((i, _)) if i == identity && self.legs.is_empty() => {}
             Some((i, before)) if i == identity && before + 2 == edits => {
-                let (x, y) = map.last_augmentation();
-                if n == self.n + 1 {
-                    self.grown[x] = edits;
+                self.size(n);
+                self.count += 1;
+                if self.count == u32::MAX {
+                    self.forget();
+                    self.count = 0;
+                    self.joined.fill(0);
+                    self.grown.fill(0);
                 } else {
-                    self.joined[x] = edits;
-                    self.joined[y] = edits;
+                    let (x, y) = map.last_augmentation();
+                    if n == self.n + 1 {
+                        self.grown[x] = self.count;
+                    } else {
+                        self.joined[x] = self.count;
+                        self.joined[y] = self.count;
+                    }
                 }
             }
             _ => self.forget(),
@@ -150,9 +153,21 @@ impl Legs {
         self.n = n;
     }
 
+    /// Room in the per-vertex tables for `n` vertices.
+    #[inline]
+    fn size(&mut self, n: usize) {
+        if self.from.len() < n {
+            self.joined.resize(n, 0);
+            self.grown.resize(n, 0);
+            self.from.resize(n, NONE);
+        }
+    }
+
+    /// Forgets every leg, in time of their number, not of S.
     fn forget(&mut self) {
-        self.legs.clear();
-        self.from.fill(NONE);
+        for leg in self.legs.drain(..) {
+            self.from[leg.from as usize] = NONE;
+        }
         self.vertices.clear();
         self.paths.clear();
         self.live = (0, 0);
@@ -172,6 +187,7 @@ impl Legs {
             return Some((from, &[]));
         }
         self.sync(map);
+        self.size(map.n());
         if let Some(&leg) = self.legs.get(self.from[from] as usize)
             && self.holds(&leg, &want)
         {
@@ -186,9 +202,6 @@ impl Legs {
     /// Whether `leg` is still the answer on the map the memo follows.
     fn holds(&self, leg: &Leg, want: impl Fn(usize) -> bool) -> bool {
         let (made, (joined, grown)) = (leg.made, (&self.joined, &self.grown));
-        if made == u64::MAX {
-            return false;
-        }
         let all = &self.vertices[leg.vertices()];
         let (deep, rest) = all.split_at(leg.deep as usize);
         let (shell, rim) = rest.split_at(leg.shell as usize);
@@ -205,14 +218,17 @@ impl Legs {
 
     /// Writes down the leg the last search found from `from` to `to`.
     fn remember(&mut self, search: &mut Search, map: &Map, from: usize, to: usize) -> Leg {
-        self.drop_leg(from);
-        let room = ROOM_PER_VERTEX * map.n() + ROOM;
-        if self.vertices.len() > room {
-            if self.live.0 > room / 2 {
-                self.forget();
-            } else {
-                self.compact();
-            }
+        if let Some(old) = self.legs.get(self.from[from] as usize) {
+            self.live.0 -= old.len();
+            self.live.1 -= old.steps as usize;
+        }
+        // Compacted once dead entries outnumber live ones, so that the
+        // tables stay small enough to be read from cache (letting them grow
+        // to the limit below made a 20 x 20 run slower for all its savings).
+        if self.live.0 > ROOM_PER_VERTEX * map.n() + ROOM {
+            self.forget();
+        } else if self.vertices.len() > 2 * self.live.0 + SLACK {
+            self.compact();
         }
         let r = search.depth(to).expect("the search reached its answer");
         let at = self.vertices.len();
@@ -231,7 +247,8 @@ impl Legs {
         let path_at = self.paths.len();
         self.paths.extend_from_slice(search.path(map, from, to));
         let leg = Leg {
-            made: self.edition.map_or(0, |(_, edits)| edits),
+            made: self.count,
+            from: from as u32,
             to: to as u32,
             at: at as u32,
             deep,
@@ -250,15 +267,6 @@ impl Legs {
             }
         }
         leg
-    }
-
-    /// Forgets the leg from `from`, if one was found, keeping its slot.
-    fn drop_leg(&mut self, from: usize) {
-        if let Some(old) = self.legs.get_mut(self.from[from] as usize) {
-            self.live.0 -= old.len();
-            self.live.1 -= old.steps as usize;
-            *old = Leg::NONE;
-        }
     }
 
     /// The two tables without what no leg uses any more.
@@ -301,11 +309,15 @@ mod tests {
             let (mut a, b) = masks;
             for (step, flip) in steps {
                 a ^= 1 << (flip % 64);
-                let open: Vec<Half> = map.u().collect();
-                let Some(&e) = open.get(step.0 as usize % open.len().max(1)) else {
-                    break;
-                };
-                augment(&mut map, e, step);
+                // Now and then two augmentations at once, which the memo
+                // cannot follow: it must forget.
+                for _ in 0..1 + (flip >> 6 == 3) as usize {
+                    let open: Vec<Half> = map.u().collect();
+                    let Some(&e) = open.get(step.0 as usize % open.len().max(1)) else {
+                        break;
+                    };
+                    augment(&mut map, e, step);
+                }
                 legs.sync(&map);
                 let wanted = |v: usize| a >> (v % 64) & 1 == 1 && b >> (v / 3 % 64) & 1 == 1;
                 for from in 0..map.n() {
