@@ -39,7 +39,8 @@ const NONE: u32 = u32::MAX;
 
 #[derive(Debug, Default)]
 pub struct Legs {
-    /// The map followed, its edit count and |S| when last brought up to date.
+    /// The map followed and its edit count when last brought up to date,
+    /// and then its number of vertices.
     edition: Option<(u64, u64)>,
     n: usize,
     /// Augmentations followed while a leg was kept, and per map vertex the
@@ -61,8 +62,18 @@ pub struct Legs {
     paths: Vec<Half>,
     /// What of the two tables the legs use.
     live: (usize, usize),
-    /// Answers given from a remembered leg (for the tests).
+    /// What the memo did (read by the tests).
+    counts: Counts,
+}
+
+/// How often a remembered leg was given back, the tables compacted, every
+/// leg forgotten, and of those because the memo was full.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct Counts {
     hits: u64,
+    compactions: u64,
+    forgets: u64,
+    full: u64,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -97,12 +108,15 @@ impl Leg {
     }
 }
 
-/// The most the memo keeps, in vertices, per vertex of S (plus room for
-/// small maps): with the dead entries, at most about 128 bytes a vertex,
-/// where a hub's leaves could each remember a leg over all the others.
-/// Past it every leg is forgotten and the memo starts again.
-const ROOM_PER_VERTEX: usize = 16;
-const ROOM: usize = 1 << 16;
+/// The most vertices the legs may hold, per vertex of S plus room for
+/// small maps, where a hub's leaves could each remember a leg over all the
+/// others: past it every leg is forgotten and the memo starts again. With
+/// the dead entries, the paths (no longer than their legs' lists, at 8
+/// bytes a step), the legs and the per-vertex tables, the memo then stays
+/// under about 450 bytes a vertex of S, and one leg more. Small in the
+/// tests, so that they reach it.
+const ROOM_PER_VERTEX: usize = if cfg!(test) { 1 } else { 16 };
+const ROOM: usize = if cfg!(test) { 16 } else { 1 << 16 };
 
 /// Dead entries the tables may hold beyond the live ones before they are
 /// compacted (few in the tests, so that they compact often).
@@ -126,7 +140,6 @@ impl Legs {
         let (identity, edits) = map.edition();
         let n = map.n();
         match self.edition {
-            Some((i, before)) if i == identity && before == edits => {}
             // No leg to keep yet: a leg found later was found after this.
             Some((i, _)) if i == identity && self.legs.is_empty() => {}
             Some((i, before)) if i == identity && before + 2 == edits => {
@@ -165,6 +178,7 @@ impl Legs {
 
     /// Forgets every leg, in time of their number, not of S.
     fn forget(&mut self) {
+        self.counts.forgets += 1;
         for leg in self.legs.drain(..) {
             self.from[leg.from as usize] = NONE;
         }
@@ -178,7 +192,7 @@ impl Legs {
     /// holds, else a search, remembered.
     pub fn nearest<'a>(
         &'a mut self,
-        search: &'a mut Search,
+        search: &mut Search,
         map: &Map,
         from: usize,
         want: impl Fn(usize) -> bool,
@@ -191,7 +205,7 @@ impl Legs {
         if let Some(&leg) = self.legs.get(self.from[from] as usize)
             && self.holds(&leg, &want)
         {
-            self.hits += 1;
+            self.counts.hits += 1;
             return Some((leg.to as usize, &self.paths[leg.path()]));
         }
         let to = search.nearest(map, from, &want)?;
@@ -201,7 +215,7 @@ impl Legs {
 
     /// Whether `leg` is still the answer on the map the memo follows.
     fn holds(&self, leg: &Leg, want: impl Fn(usize) -> bool) -> bool {
-        let (made, (joined, grown)) = (leg.made, (&self.joined, &self.grown));
+        let (made, joined, grown) = (leg.made, &self.joined, &self.grown);
         let all = &self.vertices[leg.vertices()];
         let (deep, rest) = all.split_at(leg.deep as usize);
         let (shell, rim) = rest.split_at(leg.shell as usize);
@@ -218,17 +232,19 @@ impl Legs {
 
     /// Writes down the leg the last search found from `from` to `to`.
     fn remember(&mut self, search: &mut Search, map: &Map, from: usize, to: usize) -> Leg {
-        if let Some(old) = self.legs.get(self.from[from] as usize) {
-            self.live.0 -= old.len();
-            self.live.1 -= old.steps as usize;
-        }
         // Compacted once dead entries outnumber live ones, so that the
         // tables stay small enough to be read from cache (letting them grow
         // to the limit below made a 20 x 20 run slower for all its savings).
         if self.live.0 > ROOM_PER_VERTEX * map.n() + ROOM {
+            self.counts.full += 1;
             self.forget();
         } else if self.vertices.len() > 2 * self.live.0 + SLACK {
             self.compact();
+        }
+        // The leg from `from` is replaced: its entries are dead from here.
+        if let Some(old) = self.legs.get(self.from[from] as usize) {
+            self.live.0 -= old.len();
+            self.live.1 -= old.steps as usize;
         }
         let r = search.depth(to).expect("the search reached its answer");
         let at = self.vertices.len();
@@ -271,6 +287,7 @@ impl Legs {
 
     /// The two tables without what no leg uses any more.
     fn compact(&mut self) {
+        self.counts.compactions += 1;
         let mut vertices = Vec::with_capacity(self.live.0);
         let mut paths = Vec::with_capacity(self.live.1);
         for leg in &mut self.legs {
@@ -291,47 +308,106 @@ mod tests {
     use super::super::search::testing::{augment, grow};
     use super::*;
     use proptest::prelude::*;
+    use rand_chacha::ChaCha8Rng;
+    use rand_core::{RngCore, SeedableRng};
+
+    /// One history: a map grown from `start`, then for each step one
+    /// augmentation (now and then two at once, which the memo cannot follow:
+    /// it must forget), after which every vertex asks for its nearest wanted
+    /// vertex, and the memo must answer as a fresh search does, path and
+    /// all. Few wanted vertices, changing slowly, so that legs are reused.
+    /// Returns what the memo did.
+    fn history(
+        start: &[(u8, u8, u8)],
+        steps: &[((u8, u8, u8), u8)],
+        (mut a, b): (u64, u64),
+    ) -> Result<Counts, TestCaseError> {
+        let mut map = grow(start);
+        let mut legs = Legs::new();
+        let (mut memo, mut fresh) = (Search::new(), Search::new());
+        for &(step, flip) in steps {
+            a ^= 1 << (flip % 64);
+            for _ in 0..1 + (flip >> 6 == 3) as usize {
+                let open: Vec<Half> = map.u().collect();
+                let Some(&e) = open.get(step.0 as usize % open.len().max(1)) else {
+                    break;
+                };
+                augment(&mut map, e, step);
+            }
+            legs.sync(&map);
+            let wanted = |v: usize| a >> (v % 64) & 1 == 1 && b >> (v / 3 % 64) & 1 == 1;
+            for from in 0..map.n() {
+                let expected = fresh
+                    .nearest(&map, from, wanted)
+                    .map(|to| (to, fresh.path(&map, from, to).to_vec()));
+                let got = legs
+                    .nearest(&mut memo, &map, from, wanted)
+                    .map(|(to, path)| (to, path.to_vec()));
+                prop_assert_eq!(got, expected);
+            }
+        }
+        Ok(legs.counts)
+    }
 
     proptest! {
         #![proptest_config(ProptestConfig { cases: 300, failure_persistence: None, ..ProptestConfig::default() })]
-        /// After each augmentation, every vertex asks for its nearest wanted
-        /// vertex: the memo answers as a fresh search does, path and all.
-        /// Few wanted vertices, changing slowly, so that legs are reused.
         #[test]
         fn answers_as_a_fresh_search(
             start in prop::collection::vec(any::<(u8, u8, u8)>(), 0..12),
             steps in prop::collection::vec((any::<(u8, u8, u8)>(), any::<u8>()), 1..30),
             masks in any::<(u64, u64)>(),
         ) {
-            let mut map = grow(&start);
-            let mut legs = Legs::new();
-            let (mut memo, mut fresh) = (Search::new(), Search::new());
-            let (mut a, b) = masks;
-            for (step, flip) in steps {
-                a ^= 1 << (flip % 64);
-                // Now and then two augmentations at once, which the memo
-                // cannot follow: it must forget.
-                for _ in 0..1 + (flip >> 6 == 3) as usize {
-                    let open: Vec<Half> = map.u().collect();
-                    let Some(&e) = open.get(step.0 as usize % open.len().max(1)) else {
-                        break;
-                    };
-                    augment(&mut map, e, step);
-                }
-                legs.sync(&map);
-                let wanted = |v: usize| a >> (v % 64) & 1 == 1 && b >> (v / 3 % 64) & 1 == 1;
-                for from in 0..map.n() {
-                    let expected = fresh.nearest(&map, from, wanted).map(|to| (to, fresh.path(&map, from, to).to_vec()));
-                    let got = legs.nearest(&mut memo, &map, from, wanted).map(|(to, path)| (to, path.to_vec()));
-                    prop_assert_eq!(got, expected);
-                }
-            }
+            history(&start, &steps, masks)?;
         }
     }
 
-    /// The proptest above can fail only where legs are reused: on a path
-    /// a - b - c - d with d wanted, a new vertex beyond d leaves the leg
-    /// from a alone, and a new edge at b ends it.
+    /// The histories above reach every way the memo has of answering and
+    /// of keeping its tables: a proptest whose legs were never given back,
+    /// or never compacted or forgotten, could not fail where those go wrong.
+    #[test]
+    fn histories_give_legs_back_compact_and_forget() {
+        let mut rng = ChaCha8Rng::seed_from_u64(13);
+        let mut byte = || rng.next_u32() as u8;
+        let mut total = Counts::default();
+        for _ in 0..200 {
+            let start: Vec<_> = (0..8).map(|_| (byte(), byte(), byte())).collect();
+            let steps: Vec<_> = (0..40)
+                .map(|_| ((byte(), byte(), byte()), byte()))
+                .collect();
+            let masks = (u64::MAX, u64::from(byte()) << 8 | 0x3f);
+            let counts = history(&start, &steps, masks).expect("the memo answers as a search");
+            total.hits += counts.hits;
+            total.compactions += counts.compactions;
+            // Less the first, when the memo meets its map.
+            total.forgets += counts.forgets - 1;
+            total.full += counts.full;
+        }
+        assert!(
+            total.hits > 0 && total.compactions > 0 && total.forgets > total.full && total.full > 0,
+            "{total:?}"
+        );
+    }
+
+    /// A vertex as near as the leg's end and numbered lower comes first in
+    /// the order of §5 once it is wanted: from v0, with v1 and v2 both one
+    /// door away, the leg to v2 ends when v1 is wanted too.
+    #[test]
+    fn a_nearer_vertex_in_the_order_that_becomes_wanted_ends_the_leg() {
+        let mut map = Map::new(2);
+        let u = map.add_vertex(Half::new(0, 0), 1);
+        let t = map.add_vertex(Half::new(0, 1), 1);
+        let (mut legs, mut search) = (Legs::new(), Search::new());
+        let to = |legs: &mut Legs, search: &mut Search, wanted: &dyn Fn(usize) -> bool| {
+            legs.nearest(search, &map, 0, wanted).map(|(to, _)| to)
+        };
+        assert_eq!(to(&mut legs, &mut search, &|v| v == t), Some(t));
+        assert_eq!(to(&mut legs, &mut search, &|v| v == t), Some(t));
+        assert_eq!(legs.counts.hits, 1);
+        assert_eq!(to(&mut legs, &mut search, &|v| v == t || v == u), Some(u));
+    }
+
+    /// On a path a - b - c - d with d wanted, a new vertex beyond d leaves
+    /// the leg from a alone, and a new edge at b ends it.
     #[test]
     fn a_leg_is_reused_until_an_augmentation_touches_it() {
         let mut map = Map::new(2);
@@ -345,15 +421,18 @@ mod tests {
                 .map(|(to, path)| (to, path.len()))
         };
         assert_eq!(ask(&mut legs, &mut search, &map), Some((d, 3)));
-        assert_eq!(legs.hits, 0);
+        assert_eq!(legs.counts.hits, 0);
         map.add_vertex(Half::new(d, 1), 1);
         assert_eq!(ask(&mut legs, &mut search, &map), Some((d, 3)));
         assert_eq!(
-            legs.hits, 1,
+            legs.counts.hits, 1,
             "an augmentation beyond the leg's end keeps it"
         );
         map.join(Half::new(b, 2), Half::new(d, 2));
         assert_eq!(ask(&mut legs, &mut search, &map), Some((d, 2)));
-        assert_eq!(legs.hits, 1, "an augmentation within the leg ends it");
+        assert_eq!(
+            legs.counts.hits, 1,
+            "an augmentation within the leg ends it"
+        );
     }
 }

@@ -105,7 +105,9 @@ struct Dfs {
     length: Option<u32>,
     rules: Rules,
     search: Search,
-    /// The tour legs of the last tours, told of every augmentation.
+    /// The tour legs of the last tours. Told of every augmentation, so that
+    /// it keeps them across the several that lie between two tours (told of
+    /// none, it would only forget them, never answer wrongly).
     legs: Legs,
     /// The candidates a tour has yet to visit (kept to reuse its buffer).
     candidates: Candidates,
