@@ -57,16 +57,51 @@ pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
 struct Room {
     at: Vec<(u32, u32)>,
     open: Vec<Half>,
+    /// What each open hypothesis predicts through each door of v_u, a row
+    /// per hypothesis (door 0, the way in, predicts nothing): worked out
+    /// once, since every probe starts from v_u, where the choice of probe
+    /// and the refutations after it read the same predictions.
+    predicted: Vec<Seen>,
+    rows: Vec<u32>,
     probed: Vec<bool>,
     classes: Vec<(Seen, usize)>,
     path: Vec<u32>,
-    states: Vec<Option<(usize, usize)>>,
+    /// What the robot sensed after each crossing of a walk home.
+    sensed: Vec<Seen>,
     taken: Vec<(usize, usize)>,
 }
 
-/// What a probe senses at the neighbour: its degree and where the string
-/// points, relative to the door the probe arrived by.
-type Seen = (usize, Option<usize>);
+/// What a probe senses at the neighbour, packed: its degree above, and
+/// below 1 + the door the string points at relative to the door the probe
+/// arrived by, 0 when there is no string. [`SILENT`] when S predicts
+/// nothing.
+type Seen = u64;
+
+/// No prediction: the door is unexplored in S.
+const SILENT: Seen = u64::MAX;
+
+/// Where a hypothesis puts the robot: at a map vertex, given by where its
+/// doors lie and how many it has ([`Map::span`]), whether it is v0, and the
+/// map door that is the frame's door 0 there.
+#[derive(Clone, Copy, PartialEq, Eq)]
+struct At {
+    start: u32,
+    degree: u32,
+    v0: bool,
+    door: u32,
+}
+
+/// Where the robot is once S stops predicting.
+const NOWHERE: At = At {
+    start: 0,
+    degree: 0,
+    v0: false,
+    door: 0,
+};
+
+fn seen(degree: usize, string: Option<usize>) -> Seen {
+    (degree as u64) << 32 | string.map_or(0, |s| s as u64 + 1)
+}
 
 fn validate(
     robot: &mut Robot,
@@ -86,13 +121,25 @@ fn validate(
             None => y != 0,
         }
     });
+    let predicted = &mut room.predicted;
+    predicted.clear();
+    for &h in open.iter() {
+        predicted.extend((0..d).map(|i| match i {
+            0 => SILENT,
+            i => step(map, start(map, h), i).1,
+        }));
+    }
     // Entry-relative index of the robot's door 0 at v_u.
     let mut turn = 0;
     let probed = &mut room.probed;
     probed.clear();
     probed.resize(d, false);
-    while !open.is_empty() {
-        let Some(i) = best_probe(map, open, probed, &mut room.classes) else {
+    // The open hypotheses by their rows in `predicted`.
+    let rows = &mut room.rows;
+    rows.clear();
+    rows.extend(0..open.len() as u32);
+    while !rows.is_empty() {
+        let Some(i) = best_probe(predicted, d, rows, probed, &mut room.classes) else {
             break;
         };
         probed[i] = true;
@@ -100,8 +147,15 @@ fn validate(
         let seen = sense(robot);
         robot.go(0, Intent::Validate)?;
         turn = i;
-        open.retain(|h| step(map, Some(start(*h)), i).is_none_or(|(_, p)| p == seen));
+        rows.retain(|&r| {
+            let p = predicted[r as usize * d + i];
+            p == SILENT || p == seen
+        });
     }
+    for (k, &r) in rows.iter().enumerate() {
+        open[k] = open[r as usize];
+    }
+    open.truncate(rows.len());
     let mut k = 0;
     while let Some(&h) = room.open.first() {
         k += 1;
@@ -133,48 +187,56 @@ fn validate(
     })
 }
 
-/// Walks `room.path`, the test path of the first open hypothesis, from v_u
-/// (door 0 entry-relative `turn`); after each crossing drops every open
-/// hypothesis that predicted something else along the same doors. The
-/// walked one still open at the end is confirmed (true); else the robot
-/// retraces to v_u (false).
+/// Walks `room.path`, the test path of the first open hypothesis h, from
+/// v_u (door 0 entry-relative `turn`). h is confirmed (true) if it predicted
+/// nothing else along the way than what was sensed. Otherwise the robot
+/// retraces to v_u (false), and every open hypothesis that predicted
+/// something else along the doors walked is dropped. They are judged only
+/// then: a confirmed h ends the validation, and the others with it.
 fn walk_home(robot: &mut Robot, map: &Map, room: &mut Room, turn: usize) -> Result<bool, Halt> {
     let Room {
         open,
         path,
-        states,
+        sensed,
         taken,
         ..
     } = room;
-    let h = open[0];
     let doors = &path[..path.len() - 1];
-    states.clear();
-    states.extend(open.iter().map(|h| Some(start(*h))));
+    sensed.clear();
     taken.clear();
-    let mut turn = turn;
+    let (mut turn, mut at) = (turn, start(map, open[0]));
     for &door in doors {
         let (door, d) = (door as usize, robot.degree());
         robot.go(wrap(door + d - turn, d), Intent::Validate)?;
         taken.push((door, d));
         turn = 0;
         let seen = sense(robot);
-        let mut kept = 0;
-        for j in 0..open.len() {
-            let next = step(map, states[j], door);
-            if next.is_none_or(|(_, p)| p == seen) {
-                open[kept] = open[j];
-                states[kept] = next.map(|(s, _)| s);
-                kept += 1;
-            }
-        }
-        open.truncate(kept);
-        states.truncate(kept);
-        if open.first() != Some(&h) {
+        sensed.push(seen);
+        let p;
+        (at, p) = step(map, at, door);
+        if p != SILENT && p != seen {
             robot.note(Event::Reject {
                 case: Case::Degree,
                 after: taken.len() as u32,
             })?;
             retrace(robot, taken)?;
+            // h is refuted; of the others, keep those that agree with what
+            // was sensed.
+            open.retain(|&h| {
+                let mut at = start(map, h);
+                for (&(door, _), &seen) in taken.iter().zip(sensed.iter()) {
+                    let p;
+                    (at, p) = step(map, at, door);
+                    if p == SILENT {
+                        // S predicts nothing further along: h' stands.
+                        return true;
+                    }
+                    if p != seen {
+                        return false;
+                    }
+                }
+                true
+            });
             return Ok(false);
         }
     }
@@ -184,59 +246,73 @@ fn walk_home(robot: &mut Robot, map: &Map, room: &mut Room, turn: usize) -> Resu
 }
 
 /// The robot at v_u under h = (y, b): at y, its frame's door 0 map door b.
-fn start(h: Half) -> (usize, usize) {
-    (h.v as usize, h.door as usize)
+fn start(map: &Map, h: Half) -> At {
+    at(map, h.v, h.door)
+}
+
+fn at(map: &Map, v: u32, door: u32) -> At {
+    let (start, degree) = map.span(v as usize);
+    At {
+        start,
+        degree,
+        v0: v == 0,
+        door,
+    }
 }
 
 /// What the robot senses on arrival: its degree and where the string
 /// points, relative to the door it came in by.
 fn sense(robot: &Robot) -> Seen {
-    (robot.degree(), robot.tied_here().map(|s| s.unwrap_or(0)))
+    seen(robot.degree(), robot.tied_here().map(|s| s.unwrap_or(0)))
 }
 
-/// One predicted crossing: from `at` = (map vertex, map door of the frame's
-/// door 0), through relative door `i`, where the robot arrives (its new
-/// `at`) and what it senses there; `None` when the door is unexplored (or
-/// nothing is predicted any more).
-// Inlined into its two loops over the open hypotheses, where the planning
-// time goes (8 % fewer instructions per run than a call).
+/// One predicted crossing: from `at`, through relative door `i`, where the
+/// robot arrives (its new `at`) and what it senses there; [`NOWHERE`] and
+/// [`SILENT`] when the door is unexplored (or nothing is predicted any
+/// more).
+// Inlined into its loops over the open hypotheses, where the planning time
+// goes (8 % fewer instructions per run than a call).
 #[inline(always)]
-fn step(map: &Map, at: Option<(usize, usize)>, i: usize) -> Option<((usize, usize), Seen)> {
-    let (y, r) = at?;
-    // r and i are doors of y's degree: a wrap, not a division, on the
-    // path of every open hypothesis at every crossing, and one slice of
-    // y's doors rather than a lookup of each.
-    let doors = map.doors_of(y);
-    let Door::To(to) = doors[wrap(r + i, doors.len())] else {
-        return None;
+fn step(map: &Map, at: At, i: usize) -> (At, Seen) {
+    if at.degree == 0 {
+        return (NOWHERE, SILENT);
+    }
+    // The door and i are doors of this vertex: a wrap, not a division, on
+    // the path of every open hypothesis at every crossing, and one read of
+    // the door, since `at` says where the vertex's doors lie.
+    let i = wrap(at.door as usize + i, at.degree as usize);
+    let Door::To(to) = map.door_at(at.start as usize + i) else {
+        return (NOWHERE, SILENT);
     };
-    let (w, j) = (to.v as usize, to.door as usize);
-    let dw = map.degree(w);
-    Some(((w, j), (dw, (w == 0).then(|| (dw - j) % dw))))
+    let next = self::at(map, to.v, to.door);
+    let (dw, j) = (next.degree as usize, to.door as usize);
+    (next, seen(dw, next.v0.then(|| (dw - j) % dw)))
 }
 
 /// The most informative door not probed yet (see the module doc), if any
-/// hypothesis predicts something through it.
+/// hypothesis predicts something through it: `predicted` holds a row of `d`
+/// predictions per hypothesis, and `rows` are those of the open ones.
 fn best_probe(
-    map: &Map,
-    open: &[Half],
+    predicted: &[Seen],
+    d: usize,
+    rows: &[u32],
     probed: &[bool],
     classes: &mut Vec<(Seen, usize)>,
 ) -> Option<usize> {
     let mut best: Option<((usize, usize), usize)> = None;
-    for i in (1..probed.len()).filter(|&i| !probed[i]) {
+    for i in (1..d).filter(|&i| !probed[i]) {
         classes.clear();
         let mut silent = 0;
-        for h in open {
-            match step(map, Some(start(*h)), i).map(|(_, p)| p) {
-                None => silent += 1,
-                Some(p) => match classes.iter_mut().find(|(q, _)| *q == p) {
+        for &r in rows {
+            match predicted[r as usize * d + i] {
+                SILENT => silent += 1,
+                p => match classes.iter_mut().find(|(q, _)| *q == p) {
                     Some((_, c)) => *c += 1,
                     None => classes.push((p, 1)),
                 },
             }
         }
-        if silent == open.len() {
+        if silent == rows.len() {
             continue;
         }
         let worst = classes.iter().map(|&(_, c)| c).max().unwrap_or(0) + silent;

@@ -117,6 +117,22 @@ impl Map {
         let row = self.rows[v];
         &self.doors[row.doors()]
     }
+
+    /// Where map vertex `v`'s doors lie in the numbering of
+    /// [`Map::door_at`], and how many there are: a walk through S that
+    /// carries these reads one door a step, not a vertex's record and then
+    /// its door.
+    #[inline]
+    pub fn span(&self, v: usize) -> (u32, u32) {
+        let row = self.rows[v];
+        (row.start, row.degree())
+    }
+
+    /// Door `i` of S, numbered as [`Map::span`] gives them.
+    #[inline]
+    pub fn door_at(&self, i: usize) -> Door {
+        self.doors[i]
+    }
 }
 
 /// The vertices a new map has room for before its tables grow.
