@@ -31,7 +31,7 @@
 //!   a consistent probe is not a proof, only the string at v0 is. The last
 //!   one standing is confirmed only by reaching v0 the way it says.
 
-use super::fixed_epsilon::{hypotheses_of_degree_into, retrace, test_path_into};
+use super::fixed_epsilon::{hypotheses_of_degree_into, retrace, test_path};
 use super::map::Door;
 use super::nav::{greedy_with, wrap};
 use super::tree::Tree;
@@ -57,15 +57,10 @@ pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
 struct Room {
     at: Vec<(u32, u32)>,
     open: Vec<Half>,
-    /// What each open hypothesis predicts through each door of v_u, a row
-    /// per hypothesis (door 0, the way in, predicts nothing): worked out
-    /// once, since every probe starts from v_u, where the choice of probe
-    /// and the refutations after it read the same predictions.
-    predicted: Vec<Seen>,
+    predicted: Predictions,
     rows: Vec<u32>,
     probed: Vec<bool>,
     classes: Vec<(Seen, usize)>,
-    path: Vec<u32>,
     /// What the robot sensed after each crossing of a walk home.
     sensed: Vec<Seen>,
     taken: Vec<(usize, usize)>,
@@ -122,13 +117,7 @@ fn validate(
         }
     });
     let predicted = &mut room.predicted;
-    predicted.clear();
-    for &h in open.iter() {
-        predicted.extend((0..d).map(|i| match i {
-            0 => SILENT,
-            i => step(map, start(map, h), i).1,
-        }));
-    }
+    predicted.fill(map, open, d, TABLE_MAX);
     // Entry-relative index of the robot's door 0 at v_u.
     let mut turn = 0;
     let probed = &mut room.probed;
@@ -139,7 +128,16 @@ fn validate(
     rows.clear();
     rows.extend(0..open.len() as u32);
     while !rows.is_empty() {
-        let Some(i) = best_probe(predicted, d, rows, probed, &mut room.classes) else {
+        let classes = &mut room.classes;
+        // Two copies of the choice, so that the one over the table reads it
+        // straight.
+        let pick = match predicted.table() {
+            Some(table) => best_probe(rows, probed, classes, |r, i| table[r * d + i]),
+            None => best_probe(rows, probed, classes, |r, i| {
+                step(map, start(map, open[r]), i).1
+            }),
+        };
+        let Some(i) = pick else {
             break;
         };
         probed[i] = true;
@@ -148,7 +146,7 @@ fn validate(
         robot.go(0, Intent::Validate)?;
         turn = i;
         rows.retain(|&r| {
-            let p = predicted[r as usize * d + i];
+            let p = predicted.get(map, open, r as usize, i);
             p == SILENT || p == seen
         });
     }
@@ -159,24 +157,21 @@ fn validate(
     let mut k = 0;
     while let Some(&h) = room.open.first() {
         k += 1;
-        test_path_into(map, tree, h, &mut room.path, None);
         let left = room.open.len() as u32;
-        robot.test(k, k + left - 1, h, || room.path.clone())?;
-        if walk_home(robot, map, room, turn)? {
-            robot.note(Event::Confirm)?;
-            robot.note(Event::Loop { e, other: h })?;
-            map.join(e, h);
-            let path = &room.path;
-            let entered = *path.last().expect("a test path ends with its arrival door") as usize;
-            let ref_door = if path.len() == 1 {
-                (entered + turn) % map.degree(0)
-            } else {
-                entered
-            };
-            return Ok(Pose { at: 0, ref_door });
-        }
-        if room.path.len() > 1 {
-            turn = room.path[0] as usize;
+        robot.test(k, k + left - 1, h, || test_path(map, tree, h))?;
+        match walk_home(robot, map, tree, room, turn)? {
+            Home::Reached { entered } => {
+                robot.note(Event::Confirm)?;
+                robot.note(Event::Loop { e, other: h })?;
+                map.join(e, h);
+                let ref_door = if h.v == 0 {
+                    (entered + turn) % map.degree(0)
+                } else {
+                    entered
+                };
+                return Ok(Pose { at: 0, ref_door });
+            }
+            Home::Refuted { first } => turn = first.unwrap_or(turn),
         }
     }
     robot.note(Event::NonLoop { degree: d as u32 })?;
@@ -187,26 +182,47 @@ fn validate(
     })
 }
 
-/// Walks `room.path`, the test path of the first open hypothesis h, from
-/// v_u (door 0 entry-relative `turn`). h is confirmed (true) if it predicted
-/// nothing else along the way than what was sensed. Otherwise the robot
-/// retraces to v_u (false), and every open hypothesis that predicted
-/// something else along the doors walked is dropped. They are judged only
-/// then: a confirmed h ends the validation, and the others with it.
-fn walk_home(robot: &mut Robot, map: &Map, room: &mut Room, turn: usize) -> Result<bool, Halt> {
+/// How a walk home ended.
+enum Home {
+    /// At v0, entered by its map door `entered`, as h said.
+    Reached { entered: usize },
+    /// h is refuted and the robot is back at v_u, its door 0 the
+    /// entry-relative door the walk began by (`None`: no door, h was v0).
+    Refuted { first: Option<usize> },
+}
+
+/// Walks the test path of the first open hypothesis h from v_u (door 0
+/// entry-relative `turn`), up the tree to v0 as the path reads, step by
+/// step, so that a walk cut short costs only the steps it took. h is
+/// confirmed if it predicted nothing else along the way than what was
+/// sensed. Otherwise the robot retraces to v_u, and every open hypothesis
+/// that predicted something else along the doors walked is dropped. They
+/// are judged only then: a confirmed h ends the validation, and the others
+/// with it.
+fn walk_home(
+    robot: &mut Robot,
+    map: &Map,
+    tree: &Tree,
+    room: &mut Room,
+    turn: usize,
+) -> Result<Home, Halt> {
     let Room {
         open,
-        path,
         sensed,
         taken,
         ..
     } = room;
-    let doors = &path[..path.len() - 1];
     sensed.clear();
     taken.clear();
-    let (mut turn, mut at) = (turn, start(map, open[0]));
-    for &door in doors {
-        let (door, d) = (door as usize, robot.degree());
+    let h = open[0];
+    let (mut turn, mut at) = (turn, start(map, h));
+    let (mut v, mut entered) = (h.v as usize, h.door as usize);
+    while v != 0 {
+        let up = tree.up(v);
+        let arrival = map.target(up).expect("tree edges are explored");
+        let d = map.degree(v);
+        let door = wrap(up.door as usize + d - entered, d);
+        (v, entered) = (arrival.v as usize, arrival.door as usize);
         robot.go(wrap(door + d - turn, d), Intent::Validate)?;
         taken.push((door, d));
         turn = 0;
@@ -237,12 +253,14 @@ fn walk_home(robot: &mut Robot, map: &Map, room: &mut Room, turn: usize) -> Resu
                 }
                 true
             });
-            return Ok(false);
+            return Ok(Home::Refuted {
+                first: taken.first().map(|&(door, _)| door),
+            });
         }
     }
     // h predicted every degree and, at the end, v0 with the string where
     // it is: the string check of `fixed-epsilon` passed.
-    Ok(true)
+    Ok(Home::Reached { entered })
 }
 
 /// The robot at v_u under h = (y, b): at y, its frame's door 0 map door b.
@@ -289,22 +307,72 @@ fn step(map: &Map, at: At, i: usize) -> (At, Seen) {
     (next, seen(dw, next.v0.then(|| (dw - j) % dw)))
 }
 
-/// The most informative door not probed yet (see the module doc), if any
-/// hypothesis predicts something through it: `predicted` holds a row of `d`
-/// predictions per hypothesis, and `rows` are those of the open ones.
-fn best_probe(
-    predicted: &[Seen],
+/// The most predictions a validation works out ahead; past it, each is
+/// worked out as it is read (see [`Predictions`]).
+const TABLE_MAX: usize = 1 << 18;
+
+/// What the open hypotheses predict through each door of v_u. Every probe
+/// starts from v_u, so the choice of probe and the refutations after it read
+/// the same predictions: they are worked out once, a row of d per
+/// hypothesis (door 0, the way in, is never asked), unless the table would
+/// pass its limit (many hypotheses at wide vertices), when each is worked
+/// out as it is read.
+#[derive(Default)]
+struct Predictions {
+    table: Vec<Seen>,
     d: usize,
+    tabled: bool,
+}
+
+impl Predictions {
+    /// Ready for the hypotheses `open`, all at vertices of degree `d`, in
+    /// a table of at most `max` predictions.
+    fn fill(&mut self, map: &Map, open: &[Half], d: usize, max: usize) {
+        self.d = d;
+        self.table.clear();
+        self.tabled = open.len().saturating_mul(d) <= max;
+        if !self.tabled {
+            return;
+        }
+        for &h in open {
+            let at = start(map, h);
+            self.table.extend((0..d).map(|i| match i {
+                0 => SILENT,
+                i => step(map, at, i).1,
+            }));
+        }
+    }
+
+    /// The table, a row of d per hypothesis, if it was worked out.
+    fn table(&self) -> Option<&[Seen]> {
+        self.tabled.then_some(&self.table[..])
+    }
+
+    /// What hypothesis `open[r]` predicts through entry-relative door `i`.
+    #[inline]
+    fn get(&self, map: &Map, open: &[Half], r: usize, i: usize) -> Seen {
+        match self.table() {
+            Some(table) => table[r * self.d + i],
+            None => step(map, start(map, open[r]), i).1,
+        }
+    }
+}
+
+/// The most informative door not probed yet (see the module doc), if any
+/// hypothesis predicts something through it: `rows` are the open ones, and
+/// `predicted(r, i)` is what hypothesis r predicts through door i.
+fn best_probe(
     rows: &[u32],
     probed: &[bool],
     classes: &mut Vec<(Seen, usize)>,
+    predicted: impl Fn(usize, usize) -> Seen,
 ) -> Option<usize> {
     let mut best: Option<((usize, usize), usize)> = None;
-    for i in (1..d).filter(|&i| !probed[i]) {
+    for i in (1..probed.len()).filter(|&i| !probed[i]) {
         classes.clear();
         let mut silent = 0;
         for &r in rows {
-            match predicted[r as usize * d + i] {
+            match predicted(r as usize, i) {
                 SILENT => silent += 1,
                 p => match classes.iter_mut().find(|(q, _)| *q == p) {
                     Some((_, c)) => *c += 1,
@@ -322,4 +390,46 @@ fn best_probe(
         }
     }
     best.map(|(_, i)| i)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The table answers as the predictions worked out one by one, for
+    /// every hypothesis at every door, on a map with unexplored doors, v0
+    /// among the neighbours, and vertices of several degrees.
+    #[test]
+    fn the_table_answers_as_each_prediction_worked_out() {
+        let h = |v: usize, d: usize| Some(Half::new(v, d));
+        // v0, v1 and v2 with 3 doors, v3 with 1; v2 has two doors open.
+        let map: Map = Map::from_doors(&[
+            vec![h(1, 0), h(2, 0), None],
+            vec![h(0, 0), h(3, 0), None],
+            vec![h(0, 1), None, None],
+            vec![h(1, 1)],
+        ]);
+        let open: Vec<Half> = [(0, 2), (1, 2), (2, 1), (2, 2)]
+            .iter()
+            .map(|&(v, d)| Half::new(v, d))
+            .collect();
+        let (mut tabled, mut worked) = (Predictions::default(), Predictions::default());
+        tabled.fill(&map, &open, 3, usize::MAX);
+        worked.fill(&map, &open, 3, 0);
+        assert!(tabled.tabled && !worked.tabled);
+        let mut said = 0;
+        for r in 0..open.len() {
+            for i in 1..3 {
+                let p = tabled.get(&map, &open, r, i);
+                assert_eq!(p, worked.get(&map, &open, r, i), "hypothesis {r}, door {i}");
+                said += usize::from(p != SILENT);
+            }
+        }
+        // Some doors predict, some do not, so both kinds were compared.
+        assert_eq!(said, 6);
+        // v1's door 2 is open; through door +1 it is v1's door 0, to v0
+        // entered by its door 0, where the string points: 3 doors, string
+        // at relative door 0.
+        assert_eq!(tabled.get(&map, &open, 1, 1), seen(3, Some(0)));
+    }
 }

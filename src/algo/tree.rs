@@ -218,6 +218,12 @@ impl Tree {
         depth(&self.nodes, v)
     }
 
+    /// The crossing one step up from `v` (reached, not v0) towards v0.
+    pub fn up(&self, v: usize) -> Half {
+        debug_assert!(v != 0 && self.depth(v).is_some());
+        Half::new(v, self.nodes[v].up as usize)
+    }
+
     /// Each crossing from `from` up to v0, with the half-edge it arrives by.
     pub fn up_from(&self, map: &Map, from: usize, each: impl FnMut(Half, Half)) {
         assert!(
