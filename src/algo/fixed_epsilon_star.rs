@@ -32,8 +32,8 @@
 //!   one standing is confirmed only by reaching v0 the way it says.
 
 use super::fixed_epsilon::{hypotheses_of_degree_into, retrace, test_path};
-use super::map::Door;
 use super::nav::{greedy_with, wrap};
+use super::predict::{Arrivals, Predictions, SILENT, Seen, seen, start};
 use super::tree::Tree;
 use super::{Map, Params, Pose};
 use crate::body::{Halt, Robot};
@@ -57,6 +57,7 @@ pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
 struct Room {
     at: Vec<(u32, u32)>,
     open: Vec<Half>,
+    arrivals: Arrivals,
     predicted: Predictions,
     rows: Vec<u32>,
     probed: Vec<bool>,
@@ -64,38 +65,6 @@ struct Room {
     /// What the robot sensed after each crossing of a walk home.
     sensed: Vec<Seen>,
     taken: Vec<(usize, usize)>,
-}
-
-/// What a probe senses at the neighbour, packed: its degree above, and
-/// below 1 + the door the string points at relative to the door the probe
-/// arrived by, 0 when there is no string. [`SILENT`] when S predicts
-/// nothing.
-type Seen = u64;
-
-/// No prediction: the door is unexplored in S.
-const SILENT: Seen = u64::MAX;
-
-/// Where a hypothesis puts the robot: at a map vertex, given by where its
-/// doors lie and how many it has ([`Map::span`]), whether it is v0, and the
-/// map door that is the frame's door 0 there.
-#[derive(Clone, Copy, PartialEq, Eq)]
-struct At {
-    start: u32,
-    degree: u32,
-    v0: bool,
-    door: u32,
-}
-
-/// Where the robot is once S stops predicting.
-const NOWHERE: At = At {
-    start: 0,
-    degree: 0,
-    v0: false,
-    door: 0,
-};
-
-fn seen(degree: usize, string: Option<usize>) -> Seen {
-    (degree as u64) << 32 | string.map_or(0, |s| s as u64 + 1)
 }
 
 fn validate(
@@ -107,6 +76,8 @@ fn validate(
     let d = robot.degree();
     let here = robot.tied_here().map(|s| s.unwrap_or(0));
     tree.sync(map);
+    room.arrivals.sync(map);
+    let arrivals = &room.arrivals;
     let open = &mut room.open;
     hypotheses_of_degree_into(map, tree, d, &mut room.at, open);
     open.retain(|h| {
@@ -117,7 +88,7 @@ fn validate(
         }
     });
     let predicted = &mut room.predicted;
-    predicted.fill(map, open, d, TABLE_MAX);
+    predicted.fill(map, arrivals, open, d);
     // Entry-relative index of the robot's door 0 at v_u.
     let mut turn = 0;
     let probed = &mut room.probed;
@@ -134,7 +105,7 @@ fn validate(
         let pick = match predicted.table() {
             Some(table) => best_probe(rows, probed, classes, |r, i| table[r * d + i]),
             None => best_probe(rows, probed, classes, |r, i| {
-                step(map, start(map, open[r]), i).1
+                arrivals.step(start(map, open[r]), i).1
             }),
         };
         let Some(i) = pick else {
@@ -146,7 +117,7 @@ fn validate(
         robot.go(0, Intent::Validate)?;
         turn = i;
         rows.retain(|&r| {
-            let p = predicted.get(map, open, r as usize, i);
+            let p = predicted.get(map, arrivals, open, r as usize, i);
             p == SILENT || p == seen
         });
     }
@@ -164,6 +135,7 @@ fn validate(
                 robot.note(Event::Confirm)?;
                 robot.note(Event::Loop { e, other: h })?;
                 map.join(e, h);
+                room.arrivals.follow(map, [e, h]);
                 let ref_door = if h.v == 0 {
                     (entered + turn) % map.degree(0)
                 } else {
@@ -176,6 +148,7 @@ fn validate(
     }
     robot.note(Event::NonLoop { degree: d as u32 })?;
     let v = map.add_vertex(e, d);
+    room.arrivals.follow(map, [e, Half::new(v, 0)]);
     Ok(Pose {
         at: v,
         ref_door: turn,
@@ -210,6 +183,7 @@ fn walk_home(
         open,
         sensed,
         taken,
+        arrivals,
         ..
     } = room;
     sensed.clear();
@@ -229,7 +203,7 @@ fn walk_home(
         let seen = sense(robot);
         sensed.push(seen);
         let p;
-        (at, p) = step(map, at, door);
+        (at, p) = arrivals.step(at, door);
         if p != SILENT && p != seen {
             robot.note(Event::Reject {
                 case: Case::Degree,
@@ -242,7 +216,7 @@ fn walk_home(
                 let mut at = start(map, h);
                 for (&(door, _), &seen) in taken.iter().zip(sensed.iter()) {
                     let p;
-                    (at, p) = step(map, at, door);
+                    (at, p) = arrivals.step(at, door);
                     if p == SILENT {
                         // S predicts nothing further along: h' stands.
                         return true;
@@ -263,99 +237,10 @@ fn walk_home(
     Ok(Home::Reached { entered })
 }
 
-/// The robot at v_u under h = (y, b): at y, its frame's door 0 map door b.
-fn start(map: &Map, h: Half) -> At {
-    at(map, h.v, h.door)
-}
-
-fn at(map: &Map, v: u32, door: u32) -> At {
-    let (start, degree) = map.span(v as usize);
-    At {
-        start,
-        degree,
-        v0: v == 0,
-        door,
-    }
-}
-
 /// What the robot senses on arrival: its degree and where the string
 /// points, relative to the door it came in by.
 fn sense(robot: &Robot) -> Seen {
     seen(robot.degree(), robot.tied_here().map(|s| s.unwrap_or(0)))
-}
-
-/// One predicted crossing: from `at`, through relative door `i`, where the
-/// robot arrives (its new `at`) and what it senses there; [`NOWHERE`] and
-/// [`SILENT`] when the door is unexplored (or nothing is predicted any
-/// more).
-// Inlined into its loops over the open hypotheses, where the planning time
-// goes (8 % fewer instructions per run than a call).
-#[inline(always)]
-fn step(map: &Map, at: At, i: usize) -> (At, Seen) {
-    if at.degree == 0 {
-        return (NOWHERE, SILENT);
-    }
-    // The door and i are doors of this vertex: a wrap, not a division, on
-    // the path of every open hypothesis at every crossing, and one read of
-    // the door, since `at` says where the vertex's doors lie.
-    let i = wrap(at.door as usize + i, at.degree as usize);
-    let Door::To(to) = map.door_at(at.start as usize + i) else {
-        return (NOWHERE, SILENT);
-    };
-    let next = self::at(map, to.v, to.door);
-    let (dw, j) = (next.degree as usize, to.door as usize);
-    (next, seen(dw, next.v0.then(|| (dw - j) % dw)))
-}
-
-/// The most predictions a validation works out ahead; past it, each is
-/// worked out as it is read (see [`Predictions`]).
-const TABLE_MAX: usize = 1 << 18;
-
-/// What the open hypotheses predict through each door of v_u. Every probe
-/// starts from v_u, so the choice of probe and the refutations after it read
-/// the same predictions: they are worked out once, a row of d per
-/// hypothesis (door 0, the way in, is never asked), unless the table would
-/// pass its limit (many hypotheses at wide vertices), when each is worked
-/// out as it is read.
-#[derive(Default)]
-struct Predictions {
-    table: Vec<Seen>,
-    d: usize,
-    tabled: bool,
-}
-
-impl Predictions {
-    /// Ready for the hypotheses `open`, all at vertices of degree `d`, in
-    /// a table of at most `max` predictions.
-    fn fill(&mut self, map: &Map, open: &[Half], d: usize, max: usize) {
-        self.d = d;
-        self.table.clear();
-        self.tabled = open.len().saturating_mul(d) <= max;
-        if !self.tabled {
-            return;
-        }
-        for &h in open {
-            let at = start(map, h);
-            self.table.extend((0..d).map(|i| match i {
-                0 => SILENT,
-                i => step(map, at, i).1,
-            }));
-        }
-    }
-
-    /// The table, a row of d per hypothesis, if it was worked out.
-    fn table(&self) -> Option<&[Seen]> {
-        self.tabled.then_some(&self.table[..])
-    }
-
-    /// What hypothesis `open[r]` predicts through entry-relative door `i`.
-    #[inline]
-    fn get(&self, map: &Map, open: &[Half], r: usize, i: usize) -> Seen {
-        match self.table() {
-            Some(table) => table[r * self.d + i],
-            None => step(map, start(map, open[r]), i).1,
-        }
-    }
 }
 
 /// The most informative door not probed yet (see the module doc), if any
@@ -390,46 +275,4 @@ fn best_probe(
         }
     }
     best.map(|(_, i)| i)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The table answers as the predictions worked out one by one, for
-    /// every hypothesis at every door, on a map with unexplored doors, v0
-    /// among the neighbours, and vertices of several degrees.
-    #[test]
-    fn the_table_answers_as_each_prediction_worked_out() {
-        let h = |v: usize, d: usize| Some(Half::new(v, d));
-        // v0, v1 and v2 with 3 doors, v3 with 1; v2 has two doors open.
-        let map: Map = Map::from_doors(&[
-            vec![h(1, 0), h(2, 0), None],
-            vec![h(0, 0), h(3, 0), None],
-            vec![h(0, 1), None, None],
-            vec![h(1, 1)],
-        ]);
-        let open: Vec<Half> = [(0, 2), (1, 2), (2, 1), (2, 2)]
-            .iter()
-            .map(|&(v, d)| Half::new(v, d))
-            .collect();
-        let (mut tabled, mut worked) = (Predictions::default(), Predictions::default());
-        tabled.fill(&map, &open, 3, usize::MAX);
-        worked.fill(&map, &open, 3, 0);
-        assert!(tabled.tabled && !worked.tabled);
-        let mut said = 0;
-        for r in 0..open.len() {
-            for i in 1..3 {
-                let p = tabled.get(&map, &open, r, i);
-                assert_eq!(p, worked.get(&map, &open, r, i), "hypothesis {r}, door {i}");
-                said += usize::from(p != SILENT);
-            }
-        }
-        // Some doors predict, some do not, so both kinds were compared.
-        assert_eq!(said, 6);
-        // v1's door 2 is open; through door +1 it is v1's door 0, to v0
-        // entered by its door 0, where the string points: 3 doors, string
-        // at relative door 0.
-        assert_eq!(tabled.get(&map, &open, 1, 1), seen(3, Some(0)));
-    }
 }

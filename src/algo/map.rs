@@ -118,20 +118,14 @@ impl Map {
         &self.doors[row.doors()]
     }
 
-    /// Where map vertex `v`'s doors lie in the numbering of
-    /// [`Map::door_at`], and how many there are: a walk through S that
-    /// carries these reads one door a step, not a vertex's record and then
-    /// its door.
+    /// Where map vertex `v`'s doors lie in one numbering of all the doors
+    /// of S, vertex after vertex, and how many there are: a table of its
+    /// own per door of S can be read a door a step, not a vertex's record
+    /// and then its door.
     #[inline]
     pub fn span(&self, v: usize) -> (u32, u32) {
         let row = self.rows[v];
         (row.start, row.degree())
-    }
-
-    /// Door `i` of S, numbered as [`Map::span`] gives them.
-    #[inline]
-    pub fn door_at(&self, i: usize) -> Door {
-        self.doors[i]
     }
 }
 

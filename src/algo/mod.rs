@@ -22,6 +22,7 @@ mod legs;
 mod marker;
 mod movable_epsilon;
 mod movable_epsilon_plus;
+mod predict;
 mod search;
 mod string_dfs;
 mod string_dfs_plus;
