@@ -48,6 +48,7 @@ use super::candidates::Candidates;
 use super::legs::Legs;
 use super::nav::wrap;
 use super::search::Search;
+use super::tree::Tree;
 use super::{Map, Pose};
 use crate::body::{Halt, Robot, Step};
 use crate::event::{Event, Half, Intent};
@@ -85,6 +86,7 @@ pub(super) fn run_with(robot: &mut Robot, length: Option<u32>, rules: Rules) -> 
         rules,
         search: Search::new(),
         legs: Legs::new(),
+        back: Tree::new(),
         candidates: Candidates::new(),
     };
     while !dfs.map.u_is_empty() {
@@ -109,6 +111,11 @@ struct Dfs {
     /// it keeps them across the several that lie between two tours (told of
     /// none, it would only forget them, never answer wrongly).
     legs: Legs,
+    /// The search for the way back to x after a fruitless tour, rooted
+    /// where that way begins: most tours end at the same candidate as the
+    /// last one, and S changed little near it since. Told of every
+    /// augmentation, as `legs` is.
+    back: Tree,
     /// The candidates a tour has yet to visit (kept to reuse its buffer).
     candidates: Candidates,
 }
@@ -171,10 +178,16 @@ impl Dfs {
     /// Non-loop augmentation: v_u, where the robot stands entered by e, is new.
     fn new_vertex(&mut self, robot: &Robot, e: Half) {
         let v = self.map.add_vertex(e, robot.degree());
-        self.legs.sync(&self.map);
+        self.augmented();
         self.stack.push(v);
         self.on_stack.push(true);
         self.pose = Pose { at: v, ref_door: 0 };
+    }
+
+    /// Tells the searches kept across augmentations of the one just made.
+    fn augmented(&mut self) {
+        self.legs.sync(&self.map);
+        self.back.sync(&self.map);
     }
 
     /// Crosses e back from v_u to x, the free end left at v_u.
@@ -246,8 +259,8 @@ impl Dfs {
             }
         }
         let x = e.v as usize;
-        self.search
-            .go_to(robot, &self.map, &mut self.pose, x, Intent::Retrace)?;
+        let back = self.back.path(&self.map, self.pose.at, x);
+        self.pose.walk(robot, &self.map, back, Intent::Retrace)?;
         robot.go(
             self.pose.relative(&self.map, e.door as usize),
             Intent::Retrace,
@@ -271,7 +284,7 @@ impl Dfs {
         let other = Half::new(y, self.pose.absolute(&self.map, c));
         robot.note(Event::Loop { e, other })?;
         self.map.join(e, other);
-        self.legs.sync(&self.map);
+        self.augmented();
         if !self.on_stack[y] && !self.map.has_open(y) {
             self.off_string -= 1;
         }
@@ -379,7 +392,7 @@ impl Dfs {
         robot.note(Event::Recognise { v: other.v })?;
         robot.note(Event::Loop { e, other })?;
         self.map.join(e, other);
-        self.legs.sync(&self.map);
+        self.augmented();
         if !self.map.u_is_empty() {
             robot.rewind()?;
             self.pose = Pose {

@@ -1,5 +1,7 @@
 //! The search tree rooted at v0 that the ε-string robots test their
-//! hypotheses along, kept from one exploration to the next.
+//! hypotheses along, kept from one exploration to the next. (The string
+//! searches keep one rooted where their way back after a tour begins:
+//! [`Tree::path`].)
 //!
 //! A robot that walks home to v0 reads every test path off this tree, and
 //! [`super::search::Search`] would grow it afresh after every augmentation:
@@ -29,6 +31,8 @@ const UNREACHED: u32 = u32::MAX;
 
 #[derive(Debug, Default)]
 pub struct Tree {
+    /// The vertex the search starts from: v0 unless [`Tree::path`] moved it.
+    root: usize,
     /// Per map vertex: its depth, the door to its parent, and its place in
     /// the queue (`UNREACHED`: not discovered yet).
     nodes: Vec<Node>,
@@ -120,13 +124,18 @@ impl Tree {
         self.edition = Some((identity, edits));
     }
 
-    /// The search from v0 with nothing done yet.
+    /// The search from the root with nothing done yet.
     fn restart(&mut self) {
-        self.nodes.fill(BLANK);
+        // Only the vertices in the queue were reached: a restart costs what
+        // the search had done, not |S| (the string searches move the root
+        // often).
+        for &v in &self.queue {
+            self.nodes[v as usize] = BLANK;
+        }
         self.queue.clear();
         self.begun.clear();
-        self.queue.push(0);
-        self.nodes[0] = Node {
+        self.queue.push(self.root as u32);
+        self.nodes[self.root] = Node {
             dist: 0,
             up: 0,
             pos: 0,
@@ -165,10 +174,10 @@ impl Tree {
         (self.next, self.door) = at;
     }
 
-    /// GREEDY's next edge from v0 (MODEL.md §5: the closest vertex with a
-    /// door in U, ties to the lowest map vertex, then its lowest open door),
-    /// as a search from v0 would find it, with the tree brought to `map` and
-    /// grown only as far as that takes.
+    /// GREEDY's next edge from the root (MODEL.md §5: the closest vertex
+    /// with a door in U, ties to the lowest map vertex, then its lowest open
+    /// door), as a search from the root would find it, with the tree brought
+    /// to `map` and grown only as far as that takes.
     pub fn nearest_open(&mut self, map: &Map) -> Option<Half> {
         self.sync(map);
         let mut best: Option<(u32, usize)> = None;
@@ -200,16 +209,27 @@ impl Tree {
         map.first_open(v).map(|d| Half::new(v, d))
     }
 
-    /// The shortest S-path from v0 to `to` (MODEL.md §5, as
-    /// [`super::search::Search::path`] gives it), read off the depths: the
-    /// tree grows until it reaches `to`, all nearer vertices with it.
-    pub fn path_from_v0(&mut self, map: &Map, to: usize) -> &[Half] {
+    /// The shortest S-path from `from` to `to` (MODEL.md §5, as
+    /// [`super::search::Search::path`] gives it), read off the depths of
+    /// the tree rooted at `from`: the tree grows until it reaches `to`, all
+    /// nearer vertices with it. A tree rooted elsewhere starts again from
+    /// `from`; one rooted there goes on from what it kept, so the next way
+    /// from the same vertex costs only what S changed near it.
+    pub fn path(&mut self, map: &Map, from: usize, to: usize) -> &[Half] {
+        if self.root != from {
+            self.root = from;
+            self.edition = None;
+        }
         self.sync(map);
+        self.path.clear();
+        if from == to {
+            return &self.path;
+        }
         if self.depth(to).is_none() {
             self.grow(map, |w, _| w == to);
         }
         let nodes = &self.nodes;
-        read_path(map, 0, to, |v| depth(nodes, v), &mut self.path);
+        read_path(map, from, to, |v| depth(nodes, v), &mut self.path);
         &self.path
     }
 
@@ -218,19 +238,21 @@ impl Tree {
         depth(&self.nodes, v)
     }
 
-    /// The crossing one step up from `v` (reached, not v0) towards v0.
+    /// The crossing one step up from `v` (reached, not the root) towards
+    /// the root.
     pub fn up(&self, v: usize) -> Half {
-        debug_assert!(v != 0 && self.depth(v).is_some());
+        debug_assert!(v != self.root && self.depth(v).is_some());
         Half::new(v, self.nodes[v].up as usize)
     }
 
-    /// Each crossing from `from` up to v0, with the half-edge it arrives by.
+    /// Each crossing from `from` up to the root, with the half-edge it
+    /// arrives by.
     pub fn up_from(&self, map: &Map, from: usize, each: impl FnMut(Half, Half)) {
         assert!(
             self.depth(from).is_some(),
             "path: the tree has not reached v{from}"
         );
-        climb(map, from, 0, |v| self.nodes[v].up, each);
+        climb(map, from, self.root, |v| self.nodes[v].up, each);
     }
 }
 
@@ -245,7 +267,7 @@ impl Plan for Tree {
         from: usize,
         skip: &[Half],
     ) -> Option<Half> {
-        if from == 0 && skip.is_empty() {
+        if from == 0 && self.root == 0 && skip.is_empty() {
             self.nearest_open(map)
         } else {
             search.closest_open_but(map, from, skip)
@@ -263,7 +285,7 @@ impl Plan for Tree {
         if pose.at != 0 || to == 0 {
             return search.go_to(robot, map, pose, to, Intent::Travel);
         }
-        let path = self.path_from_v0(map, to);
+        let path = self.path(map, 0, to);
         pose.walk(robot, map, path, Intent::Travel)
     }
 }
@@ -282,6 +304,7 @@ mod tests {
         #[test]
         fn agrees_with_a_fresh_search(steps in prop::collection::vec(any::<(u8, u8, u8)>(), 1..40), stops in prop::collection::vec(0usize..6, 40)) {
             let mut tree = Tree::new();
+            let mut rooted = Tree::new();
             let mut map = Map::new(3);
             for (k, step) in steps.iter().enumerate() {
                 let Some(e) = map.u().nth(step.0 as usize % map.u_len().max(1)) else {
@@ -296,6 +319,7 @@ mod tests {
                     left == 0
                 });
                 augment(&mut map, e, *step);
+                rooted.sync(&map);
                 // GREEDY's next edge from v0, read off the tree grown on.
                 let mut from_v0 = Tree::new();
                 from_v0.sync(&map);
@@ -317,7 +341,14 @@ mod tests {
                 prop_assert_eq!(&tree.queue, &whole.queue);
                 for to in 1..map.n() {
                     let want = Search::new().path(&map, 0, to).to_vec();
-                    prop_assert_eq!(tree.path_from_v0(&map, to), &want[..]);
+                    prop_assert_eq!(tree.path(&map, 0, to), &want[..]);
+                }
+                // A tree rooted elsewhere, kept across augmentations and
+                // moved now and then, gives the paths of a fresh search.
+                let root = step.2 as usize % map.n();
+                for to in (0..map.n()).rev() {
+                    let want = Search::new().path(&map, root, to).to_vec();
+                    prop_assert_eq!(rooted.path(&map, root, to), &want[..], "v{} to v{}", root, to);
                 }
             }
         }
