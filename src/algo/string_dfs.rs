@@ -187,7 +187,11 @@ impl Dfs {
     /// Tells the searches kept across augmentations of the one just made.
     fn augmented(&mut self) {
         self.legs.sync(&self.map);
-        self.back.sync(&self.map);
+        // Until a first way back, there is no search to keep (a long
+        // enough string never tours).
+        if self.back.rooted() {
+            self.back.sync(&self.map);
+        }
     }
 
     /// Crosses e back from v_u to x, the free end left at v_u.

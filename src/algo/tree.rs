@@ -124,6 +124,12 @@ impl Tree {
         self.edition = Some((identity, edits));
     }
 
+    /// Whether the tree was ever brought to a map: until then there is
+    /// nothing to keep up to date.
+    pub fn rooted(&self) -> bool {
+        self.edition.is_some()
+    }
+
     /// The search from the root with nothing done yet.
     fn restart(&mut self) {
         // Only the vertices in the queue were reached: a restart costs what
