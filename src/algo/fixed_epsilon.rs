@@ -235,14 +235,22 @@ pub(super) fn test_path_into(
         degrees.push(map.degree(from));
     }
     tree.up_from(map, from, |step, arrival| {
-        let d = map.degree(step.v as usize);
-        path.push(wrap(step.door as usize + d - entered, d) as u32);
+        path.push(step_door(map, step, entered) as u32);
         entered = arrival.door as usize;
         if let Some(degrees) = degrees.as_deref_mut() {
             degrees.push(map.degree(arrival.v as usize));
         }
     });
     path.push(entered as u32);
+}
+
+/// A test path's step `up` (a tree edge out of up.v towards v0), as a door
+/// relative to the map door `entered` by which the walk came into up.v.
+/// (`fixed-epsilon*` walks its test paths step by step with it.)
+#[inline]
+pub(super) fn step_door(map: &Map, up: Half, entered: usize) -> usize {
+    let d = map.degree(up.v as usize);
+    wrap(up.door as usize + d - entered, d)
 }
 
 /// Walks a test path from v_u, whose current door 0 is entry-relative door

@@ -31,9 +31,9 @@
 //!   a consistent probe is not a proof, only the string at v0 is. The last
 //!   one standing is confirmed only by reaching v0 the way it says.
 
-use super::fixed_epsilon::{hypotheses_of_degree_into, retrace, test_path};
+use super::fixed_epsilon::{hypotheses_of_degree_into, retrace, step_door, test_path};
 use super::nav::{greedy_with, wrap};
-use super::predict::{Arrivals, Predictions, SILENT, Seen, seen, start};
+use super::predict::{Arrivals, Predictions, SILENT, Seen, place, seen};
 use super::tree::Tree;
 use super::{Map, Params, Pose};
 use crate::body::{Halt, Robot};
@@ -105,7 +105,7 @@ fn validate(
         let pick = match predicted.table() {
             Some(table) => best_probe(rows, probed, classes, |r, i| table[r * d + i]),
             None => best_probe(rows, probed, classes, |r, i| {
-                arrivals.step(start(map, open[r]), i).1
+                arrivals.step(place(map, open[r]), i).1
             }),
         };
         let Some(i) = pick else {
@@ -143,7 +143,7 @@ fn validate(
                 };
                 return Ok(Pose { at: 0, ref_door });
             }
-            Home::Refuted { first } => turn = first.unwrap_or(turn),
+            Home::Refuted { first } => turn = first,
         }
     }
     robot.note(Event::NonLoop { degree: d as u32 })?;
@@ -160,8 +160,9 @@ enum Home {
     /// At v0, entered by its map door `entered`, as h said.
     Reached { entered: usize },
     /// h is refuted and the robot is back at v_u, its door 0 the
-    /// entry-relative door the walk began by (`None`: no door, h was v0).
-    Refuted { first: Option<usize> },
+    /// entry-relative door the walk began by (a walk from v0 takes no step,
+    /// so it cannot be refuted).
+    Refuted { first: usize },
 }
 
 /// Walks the test path of the first open hypothesis h from v_u (door 0
@@ -189,13 +190,12 @@ fn walk_home(
     sensed.clear();
     taken.clear();
     let h = open[0];
-    let (mut turn, mut at) = (turn, start(map, h));
+    let (mut turn, mut at) = (turn, place(map, h));
     let (mut v, mut entered) = (h.v as usize, h.door as usize);
     while v != 0 {
         let up = tree.up(v);
+        let (door, d) = (step_door(map, up, entered), map.degree(v));
         let arrival = map.target(up).expect("tree edges are explored");
-        let d = map.degree(v);
-        let door = wrap(up.door as usize + d - entered, d);
         (v, entered) = (arrival.v as usize, arrival.door as usize);
         robot.go(wrap(door + d - turn, d), Intent::Validate)?;
         taken.push((door, d));
@@ -213,7 +213,7 @@ fn walk_home(
             // h is refuted; of the others, keep those that agree with what
             // was sensed.
             open.retain(|&h| {
-                let mut at = start(map, h);
+                let mut at = place(map, h);
                 for (&(door, _), &seen) in taken.iter().zip(sensed.iter()) {
                     let p;
                     (at, p) = arrivals.step(at, door);
@@ -227,9 +227,7 @@ fn walk_home(
                 }
                 true
             });
-            return Ok(Home::Refuted {
-                first: taken.first().map(|&(door, _)| door),
-            });
+            return Ok(Home::Refuted { first: taken[0].0 });
         }
     }
     // h predicted every degree and, at the end, v0 with the string where

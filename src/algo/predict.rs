@@ -22,6 +22,8 @@ pub(super) type Seen = u64;
 pub(super) const SILENT: Seen = u64::MAX;
 
 pub(super) fn seen(degree: usize, string: Option<usize>) -> Seen {
+    // Degrees below 2^32 - 1 (a world's are) keep SILENT unmistakable.
+    debug_assert!(degree < u32::MAX as usize);
     (degree as u64) << 32 | string.map_or(0, |s| s as u64 + 1)
 }
 
@@ -37,18 +39,15 @@ pub(super) struct At {
 
 /// Where the robot is once S stops predicting (no vertex has no doors and
 /// is entered).
-pub(super) const NOWHERE: At = At {
+const NOWHERE: At = At {
     start: 0,
     degree: 0,
     door: 0,
 };
 
-/// The robot at v_u under h = (y, b): at y, its frame's door 0 map door b.
-pub(super) fn start(map: &Map, h: Half) -> At {
-    at(map, h)
-}
-
-fn at(map: &Map, h: Half) -> At {
+/// The robot at map vertex h.v, its frame's door 0 map door h.door: at
+/// v_u under the hypothesis h, or entering h.v by door h.door.
+pub(super) fn place(map: &Map, h: Half) -> At {
     let (start, degree) = map.span(h.v as usize);
     At {
         start,
@@ -84,8 +83,10 @@ impl Arrivals {
     }
 
     /// Up to date with S after one augmentation, which explored the doors
-    /// `explored` (a new vertex's doors are added too).
+    /// `explored`, the two ends of its edge (a new vertex's doors are added
+    /// too).
     pub fn follow(&mut self, map: &Map, explored: [Half; 2]) {
+        debug_assert_eq!(map.target(explored[0]), Some(explored[1]));
         // One augmentation moves the edition's edit count by 2.
         let before = (map.edition().0, map.edition().1.wrapping_sub(2));
         if self.edition != Some(before) {
@@ -129,7 +130,7 @@ fn beyond(map: &Map, h: Half) -> (At, Seen) {
 /// The robot entering map vertex w by its door j: where it is, and what it
 /// senses (the string points at map door 0 of v0, relative door -j).
 fn arrival(map: &Map, to: Half) -> (At, Seen) {
-    let next = at(map, to);
+    let next = place(map, to);
     let (dw, j) = (next.degree as usize, to.door as usize);
     (next, seen(dw, (to.v == 0).then(|| (dw - j) % dw)))
 }
@@ -166,7 +167,7 @@ impl Predictions {
             return;
         }
         for &h in open {
-            let at = start(map, h);
+            let at = place(map, h);
             self.table.extend((0..d).map(|i| match i {
                 0 => SILENT,
                 i => arrivals.step(at, i).1,
@@ -184,7 +185,7 @@ impl Predictions {
     pub fn get(&self, map: &Map, arrivals: &Arrivals, open: &[Half], r: usize, i: usize) -> Seen {
         match self.table() {
             Some(table) => table[r * self.d + i],
-            None => arrivals.step(start(map, open[r]), i).1,
+            None => arrivals.step(place(map, open[r]), i).1,
         }
     }
 }
@@ -257,7 +258,7 @@ mod tests {
                 );
                 assert_eq!(
                     p,
-                    step_in(&map, start(&map, h), i).1,
+                    step_in(&map, place(&map, h), i).1,
                     "hypothesis {r}, door {i}"
                 );
                 said += usize::from(p != SILENT);
@@ -281,7 +282,7 @@ mod tests {
         let check = |map: &Map, arrivals: &Arrivals| {
             for v in 0..map.n() {
                 for b in 0..map.degree(v) {
-                    let at = start(map, Half::new(v, b));
+                    let at = place(map, Half::new(v, b));
                     for i in 0..map.degree(v) {
                         assert_eq!(arrivals.step(at, i), step_in(map, at, i), "v{v} b{b} +{i}");
                         // And one step further, from wherever it led.

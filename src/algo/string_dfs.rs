@@ -113,8 +113,8 @@ struct Dfs {
     legs: Legs,
     /// The search for the way back to x after a fruitless tour, rooted
     /// where that way begins: most tours end at the same candidate as the
-    /// last one, and S changed little near it since. Told of every
-    /// augmentation, as `legs` is.
+    /// last one, and S changed little near it since. Once rooted, told of
+    /// every augmentation, as `legs` is.
     back: Tree,
     /// The candidates a tour has yet to visit (kept to reuse its buffer).
     candidates: Candidates,

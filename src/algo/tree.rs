@@ -16,8 +16,8 @@
 //!
 //! The tree learns what changed from the map, which records the two
 //! vertices its last augmentation joined. Anything else (another map, more
-//! edits than one augmentation makes) and the tree starts again from v0:
-//! slower, never wrong. A proptest holds it equal to a fresh search after
+//! edits than one augmentation makes) and the tree starts again from its
+//! root: slower, never wrong. A proptest holds it equal to a fresh search after
 //! random augmentations.
 
 use super::map::Map;
@@ -308,9 +308,10 @@ mod tests {
         /// After each augmentation of a random map, the tree grown on (in
         /// random stretches) agrees with a fresh search from v0.
         #[test]
-        fn agrees_with_a_fresh_search(steps in prop::collection::vec(any::<(u8, u8, u8)>(), 1..40), stops in prop::collection::vec(0usize..6, 40)) {
+        fn agrees_with_a_fresh_search(steps in prop::collection::vec(any::<(u8, u8, u8)>(), 1..40), stops in prop::collection::vec(0usize..6, 40), roots in prop::collection::vec((0u8..4, any::<u8>(), 0u8..4), 40)) {
             let mut tree = Tree::new();
             let mut rooted = Tree::new();
+            let mut root = 0;
             let mut map = Map::new(3);
             for (k, step) in steps.iter().enumerate() {
                 let Some(e) = map.u().nth(step.0 as usize % map.u_len().max(1)) else {
@@ -325,7 +326,12 @@ mod tests {
                     left == 0
                 });
                 augment(&mut map, e, *step);
-                rooted.sync(&map);
+                // Told of most augmentations, not all: told of none since the
+                // last, it sees two at once and starts again.
+                let (moves, pick, tells) = roots[k];
+                if tells > 0 {
+                    rooted.sync(&map);
+                }
                 // GREEDY's next edge from v0, read off the tree grown on.
                 let mut from_v0 = Tree::new();
                 from_v0.sync(&map);
@@ -350,11 +356,21 @@ mod tests {
                     prop_assert_eq!(tree.path(&map, 0, to), &want[..]);
                 }
                 // A tree rooted elsewhere, kept across augmentations and
-                // moved now and then, gives the paths of a fresh search.
-                let root = step.2 as usize % map.n();
-                for to in (0..map.n()).rev() {
+                // moved now and then, gives the paths and depths of a fresh
+                // search, grown far or not.
+                if moves == 0 || root >= map.n() {
+                    root = pick as usize % map.n();
+                }
+                let far = stops[k] % 3 == 0;
+                let ends: Vec<usize> = if far { (0..map.n()).collect() } else { vec![pick as usize % map.n()] };
+                for &to in &ends {
                     let want = Search::new().path(&map, root, to).to_vec();
                     prop_assert_eq!(rooted.path(&map, root, to), &want[..], "v{} to v{}", root, to);
+                }
+                if far {
+                    for (v, want) in full(&map, root).iter().enumerate() {
+                        prop_assert_eq!(rooted.depth(v), want.map(|w| w.0), "v{} from v{}", v, root);
+                    }
                 }
             }
         }
