@@ -129,8 +129,10 @@ impl Map {
     }
 }
 
-/// The vertices a new map has room for before its tables grow.
-const ROOM: usize = 256;
+/// The vertices a new map has room for before its tables grow: the
+/// paper's largest lattice (20 × 20, 400 vertices and 1 520 doors) runs
+/// without a reallocation, a twentieth of a knotted run there at 256.
+const ROOM: usize = 512;
 
 impl<S: Storage> Map<S> {
     /// S = {v0} with `degree` doors, all in U.
