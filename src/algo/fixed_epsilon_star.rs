@@ -33,7 +33,7 @@
 
 use super::fixed_epsilon::{hypotheses_of_degree_into, retrace, step_door, test_path};
 use super::nav::{greedy_with, wrap};
-use super::predict::{Arrivals, Predictions, SILENT, Seen, place, seen};
+use super::predict::{Arrivals, Predictions, SILENT, Seen, fits, place, seen};
 use super::tree::Tree;
 use super::{Map, Params, Pose};
 use crate::body::{Halt, Robot};
@@ -116,10 +116,7 @@ fn validate(
         let seen = sense(robot);
         robot.go(0, Intent::Validate)?;
         turn = i;
-        rows.retain(|&r| {
-            let p = predicted.get(map, arrivals, open, r as usize, i);
-            p == SILENT || p == seen
-        });
+        rows.retain(|&r| fits(predicted.get(map, arrivals, open, r as usize, i), seen));
     }
     for (k, &r) in rows.iter().enumerate() {
         open[k] = open[r as usize];
@@ -204,7 +201,7 @@ fn walk_home(
         sensed.push(seen);
         let p;
         (at, p) = arrivals.step(at, door);
-        if p != SILENT && p != seen {
+        if !fits(p, seen) {
             robot.note(Event::Reject {
                 case: Case::Degree,
                 after: taken.len() as u32,
@@ -217,12 +214,12 @@ fn walk_home(
                 for (&(door, _), &seen) in taken.iter().zip(sensed.iter()) {
                     let p;
                     (at, p) = arrivals.step(at, door);
+                    if !fits(p, seen) {
+                        return false;
+                    }
                     if p == SILENT {
                         // S predicts nothing further along: h' stands.
                         return true;
-                    }
-                    if p != seen {
-                        return false;
                     }
                 }
                 true

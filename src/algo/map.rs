@@ -131,7 +131,8 @@ impl Map {
 
 /// The vertices a new map has room for before its tables grow: the
 /// paper's largest lattice (20 × 20, 400 vertices and 1 520 doors) runs
-/// without a reallocation, a twentieth of a knotted run there at 256.
+/// without a reallocation (at 256 it was 2 % of a knotted run's
+/// instructions there, and more of its time).
 const ROOM: usize = 512;
 
 impl<S: Storage> Map<S> {

@@ -21,6 +21,13 @@ pub(super) type Seen = u64;
 /// No prediction: the door is unexplored in S.
 pub(super) const SILENT: Seen = u64::MAX;
 
+/// Whether a prediction allows what was sensed: S predicts nothing, or
+/// exactly that.
+#[inline]
+pub(super) fn fits(predicted: Seen, sensed: Seen) -> bool {
+    predicted == SILENT || predicted == sensed
+}
+
 pub(super) fn seen(degree: usize, string: Option<usize>) -> Seen {
     // Degrees below 2^32 - 1 (a world's are) keep SILENT unmistakable.
     debug_assert!(degree < u32::MAX as usize);
