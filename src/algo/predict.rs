@@ -173,12 +173,13 @@ impl Predictions {
         if !self.tabled {
             return;
         }
+        self.table.reserve(open.len() * d);
         for &h in open {
             let at = place(map, h);
-            self.table.extend((0..d).map(|i| match i {
-                0 => SILENT,
-                i => arrivals.step(at, i).1,
-            }));
+            self.table.push(SILENT);
+            for i in 1..d {
+                self.table.push(arrivals.step(at, i).1);
+            }
         }
     }
 
