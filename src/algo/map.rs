@@ -56,9 +56,9 @@ pub struct Map<S: Storage = Plain> {
     /// map's (`Search::path`).
     identity: Identity,
     edits: u64,
-    /// The two vertices the last augmentation joined (for a non-loop one,
-    /// e's and the new vertex): the only ones whose doors it changed.
-    last: (u32, u32),
+    /// The two ends of the edge the last augmentation added (for a non-loop
+    /// one, e and the new vertex's door 0): the only doors it changed.
+    last: (Half, Half),
 }
 
 /// A map vertex: its doors, its first door in U, its place in the list of
@@ -165,7 +165,7 @@ impl<S: Storage> Map<S> {
             edges: 0,
             identity: Identity::fresh(),
             edits: 0,
-            last: (0, 0),
+            last: (Half::new(0, 0), Half::new(0, 0)),
         }
     }
 
@@ -362,7 +362,7 @@ impl<S: Storage> Map<S> {
         self.edits += 1;
         self.close(e, far);
         self.edges += 1;
-        self.last = (e.v, v as u32);
+        self.last = (e, far);
         v
     }
 
@@ -373,7 +373,7 @@ impl<S: Storage> Map<S> {
         self.close(e, other);
         self.close(other, e);
         self.edges += 1;
-        self.last = (e.v, other.v);
+        self.last = (e, other);
     }
 
     /// The two vertices the last augmentation joined, the only ones whose
@@ -381,7 +381,12 @@ impl<S: Storage> Map<S> {
     /// 2 (two doors become explored), so a reader of an edition 2 edits
     /// back knows what changed since.
     pub fn last_augmentation(&self) -> (usize, usize) {
-        (self.last.0 as usize, self.last.1 as usize)
+        (self.last.0.v as usize, self.last.1.v as usize)
+    }
+
+    /// The two ends of the edge the last augmentation added, e first.
+    pub fn last_edge(&self) -> (Half, Half) {
+        self.last
     }
 
     /// A map given whole, as a robot program hands it over: `doors[v][i]` is
@@ -397,7 +402,7 @@ impl<S: Storage> Map<S> {
             edges: 0,
             identity: Identity::fresh(),
             edits: 0,
-            last: (0, 0),
+            last: (Half::new(0, 0), Half::new(0, 0)),
         };
         for (v, vertex) in doors.iter().enumerate() {
             let start = map.doors.len() as u32;
