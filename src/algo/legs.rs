@@ -23,25 +23,35 @@
 //!   crossings, then lower vertex).
 //!
 //! The check reads those vertices, not their doors, which is several times
-//! cheaper than the search. When an augmentation did touch the leg's
-//! vertices, most often it changed nothing the leg depends on (on a 20 × 20
-//! lattice with l = 8, 470 of 735 such legs, six tenths of all the search
-//! work): the memo keeps every augmentation it followed and replays those
-//! since the leg was found over the leg's recorded distances. The leg
-//! still holds when no distance changed (each new edge joins vertices at
-//! most one apart, or lies beyond r), no vertex came nearer than r (a leaf
-//! hung within r - 2 is recorded, and wanted it ends the leg), and no new
-//! door of a path vertex leads one step nearer by a lower door than the
-//! path's. The memo follows the map one augmentation at a
-//! time, as [`super::tree::Tree`] does: more edits at once and it forgets
+//! cheaper than the search, and only those with a door not yet explored
+//! (in U, or taken): only they can be wanted (a tour's candidates have a
+//! door in U), and only they can be joined or grown. Late in a run most of
+//! S is explored, and the legs record a fraction of their vertices (20 ×
+//! 20, l = 8: a string search's instructions 21.9 -> 17.7 M).
+//!
+//! When an augmentation did touch the leg's vertices, most often it
+//! changed nothing the leg depends on (on a 20 × 20 lattice with l = 8,
+//! 470 of 735 such legs, six tenths of all the search work): the memo
+//! keeps every augmentation it followed and replays those since the leg
+//! was found over the leg's recorded distances (module `replay`). The leg still
+//! holds when no distance changed (each new edge joins vertices at most
+//! one apart, or lies beyond r), no vertex came nearer than r (a leaf hung
+//! within r - 2 is recorded, and wanted it ends the leg), and no new door
+//! of a path vertex leads one step nearer by a lower door than the path's.
+//!
+//! The memo follows the map one augmentation at a time, as
+//! [`super::tree::Tree`] does: more edits at once and it forgets
 //! every leg, slower but never wrong. A proptest holds its answers equal to
 //! a fresh search's. `movable-epsilon` and `marker` do not use it: their
 //! legs are a few vertices long, and remembering them cost more than it
 //! saved (callgrind, 20 × 20 lattice: +6 % instructions for movable-epsilon).
 
+mod replay;
+
 use super::map::Map;
 use super::search::Search;
 use crate::event::Half;
+use replay::Augmentation;
 
 /// No leg remembered from a vertex.
 const NONE: u32 = u32::MAX;
@@ -82,15 +92,6 @@ pub struct Legs {
     extras: Vec<(u32, u32)>,
     /// What the memo did (read by the tests).
     counts: Counts,
-}
-
-/// An augmentation as a replay reads it.
-#[derive(Clone, Copy, Debug)]
-enum Augmentation {
-    /// Non-loop: `leaf` is new, hung on vertex `on`.
-    Grew { on: u32, leaf: u32 },
-    /// Loop: a new edge between these two doors.
-    Joined(Half, Half),
 }
 
 /// What a look at a remembered leg's vertices says.
@@ -176,11 +177,6 @@ fn sparse(len: usize, live: usize) -> bool {
     len > (1 + dead_per_live) * live + SLACK
 }
 
-/// A leg is replayed over at most this many augmentations per vertex it
-/// records (and a few more): a replay reads each in a few instructions,
-/// the search it saves its vertices' doors at about a hundred each.
-const REPLAY_PER_VERTEX: usize = 8;
-
 impl Legs {
     pub fn new() -> Legs {
         Legs::default()
@@ -255,7 +251,10 @@ impl Legs {
 
     /// [`Search::nearest`] from `from`, and the path there
     /// ([`Search::path`]): the leg remembered from `from` when it still
-    /// holds, else a search, remembered.
+    /// holds, else a search, remembered. `want` holds only at vertices with
+    /// a door not yet explored ([`Map::unexplored`]): the legs look for
+    /// wanted vertices among those alone.
+    #[inline(always)]
     pub fn nearest<'a>(
         &'a mut self,
         search: &mut Search,
@@ -321,139 +320,6 @@ impl Legs {
         }
     }
 
-    /// Whether the leg in `slot`, touched by augmentations since it was
-    /// found, still holds: they are replayed over its distances (see the
-    /// module's comment). If it holds, it is made as if found now, and
-    /// returned as it then lies in the tables.
-    fn replay(&mut self, map: &Map, slot: usize, want: impl Fn(usize) -> bool) -> Option<Leg> {
-        let leg = self.legs[slot];
-        let since = leg.made as usize..self.count as usize;
-        if since.len() > REPLAY_PER_VERTEX * (leg.len() + 8) {
-            return None;
-        }
-        self.counts.replays += 1;
-        if self.scratch.len() < map.n() {
-            self.scratch.resize(map.n(), (0, 0));
-        }
-        self.stamp = self.stamp.wrapping_add(1);
-        if self.stamp == 0 {
-            self.scratch.fill((0, 0));
-            self.stamp = 1;
-        }
-        let (r, to, stamp) = (leg.steps, leg.to, self.stamp);
-        let Legs {
-            scratch,
-            extras,
-            log,
-            vertices,
-            depths,
-            paths,
-            ..
-        } = self;
-        for i in leg.vertices() {
-            scratch[vertices[i] as usize] = (stamp, depths[i]);
-        }
-        scratch[to as usize] = (stamp, r);
-        let path = &paths[leg.path()];
-        extras.clear();
-        for &augmentation in &log[since] {
-            let dist = |v: u32| {
-                Some(scratch[v as usize])
-                    .filter(|s| s.0 == stamp)
-                    .map(|s| s.1)
-            };
-            match augmentation {
-                Augmentation::Grew { on, leaf } => {
-                    if let Some(d) = dist(on)
-                        && d + 1 < r
-                    {
-                        scratch[leaf as usize] = (stamp, d + 1);
-                        extras.push((leaf, d + 1));
-                    }
-                }
-                Augmentation::Joined(a, b) => match (dist(a.v), dist(b.v)) {
-                    (None, None) => {}
-                    (Some(d), None) | (None, Some(d)) if d + 2 <= r => return None,
-                    (Some(d), None) | (None, Some(d)) => {
-                        // From r - 1, the other end comes to r: in the rim
-                        // if numbered below `to`.
-                        let far = if dist(a.v).is_some() { b.v } else { a.v };
-                        if d + 1 == r && far < to {
-                            scratch[far as usize] = (stamp, r);
-                            extras.push((far, r));
-                        }
-                    }
-                    (Some(da), Some(db)) => {
-                        if da.abs_diff(db) > 1
-                            || (db + 1 == da && lowers(map, path, a))
-                            || (da + 1 == db && lowers(map, path, b))
-                        {
-                            return None;
-                        }
-                    }
-                },
-            }
-        }
-        if extras.iter().any(|&(v, _)| want(v as usize)) {
-            return None;
-        }
-        let kept = if self.extras.is_empty() {
-            self.legs[slot].made = self.count;
-            Some(self.legs[slot])
-        } else {
-            self.rewrite(slot)
-        };
-        self.counts.kept += kept.is_some() as u64;
-        kept
-    }
-
-    /// Writes the leg in `slot` again at the end of the tables with the
-    /// replay's extra vertices, as if found now; `None` if the memo is full.
-    fn rewrite(&mut self, slot: usize) -> Option<Leg> {
-        if self.live.0 + self.extras.len() > room(self.n) {
-            return None;
-        }
-        if sparse(self.vertices.len(), self.live.0) {
-            self.compact();
-        }
-        let old = self.legs[slot];
-        let r = old.steps;
-        // 0 within r - 2, 1 at r - 1, 2 at r.
-        let group = |d: u32| (d + 1 >= r) as usize + (d >= r) as usize;
-        let ends = [
-            old.at,
-            old.at + old.deep,
-            old.at + old.deep + old.shell,
-            old.at + old.len() as u32,
-        ];
-        let at = self.vertices.len();
-        let mut sizes = [0u32; 3];
-        for (g, size) in sizes.iter_mut().enumerate() {
-            let before = self.vertices.len();
-            let was = ends[g] as usize..ends[g + 1] as usize;
-            self.vertices.extend_from_within(was.clone());
-            self.depths.extend_from_within(was);
-            for i in 0..self.extras.len() {
-                let (v, d) = self.extras[i];
-                if group(d) == g {
-                    self.vertices.push(v);
-                    self.depths.push(d);
-                }
-            }
-            *size = (self.vertices.len() - before) as u32;
-        }
-        self.live.0 += self.extras.len();
-        self.legs[slot] = Leg {
-            made: self.count,
-            at: at as u32,
-            deep: sizes[0],
-            shell: sizes[1],
-            rim: sizes[2],
-            ..old
-        };
-        Some(self.legs[slot])
-    }
-
     /// Writes down the leg the last search found from `from` to `to`.
     fn remember(&mut self, search: &mut Search, map: &Map, from: usize, to: usize) -> Leg {
         if self.live.0 > room(map.n()) {
@@ -472,7 +338,9 @@ impl Legs {
         let at = self.vertices.len();
         let (mut deep, mut shell) = (0, 0);
         for (v, d) in search.discovered() {
-            if d > r || (d == r && v >= to) {
+            // A vertex with every door explored is never wanted, joined
+            // or grown: nothing there to check.
+            if d > r || (d == r && v >= to) || !map.unexplored(v) {
                 continue;
             }
             self.vertices.push(v as u32);
@@ -546,187 +414,5 @@ impl Legs {
     }
 }
 
-/// Whether a new door `h` would give the path's vertex `h.v` a lower door
-/// one step nearer the path's start than the one the path leaves by
-/// (MODEL.md §5 reads the path back from its end, by lowest doors).
-fn lowers(map: &Map, path: &[Half], h: Half) -> bool {
-    path.iter().any(|&step| {
-        let arrival = map.target(step).expect("path steps are explored");
-        arrival.v == h.v && h.door < arrival.door
-    })
-}
-
 #[cfg(test)]
-mod tests {
-    use super::super::search::testing::{augment, grow};
-    use super::*;
-    use proptest::prelude::*;
-    use rand_chacha::ChaCha8Rng;
-    use rand_core::{RngCore, SeedableRng};
-
-    /// One history: a map grown from `start`, then for each step one
-    /// augmentation (now and then two at once, which the memo cannot follow:
-    /// it must forget), after which some vertices (all, or one in 2, 3 or 4,
-    /// so that legs wait through several augmentations before they are
-    /// replayed) ask for their nearest wanted vertex, and the memo must
-    /// answer as a fresh search does, path and all. Few wanted vertices,
-    /// changing slowly, so that legs are reused. Returns what the memo did.
-    fn history(
-        start: &[(u8, u8, u8)],
-        steps: &[((u8, u8, u8), u8, u8)],
-        (mut a, b): (u64, u64),
-    ) -> Result<Counts, TestCaseError> {
-        let mut map = grow(start);
-        let mut legs = Legs::new();
-        let (mut memo, mut fresh) = (Search::new(), Search::new());
-        for &(step, flip, ask) in steps {
-            a ^= 1 << (flip % 64);
-            for _ in 0..1 + (flip >> 6 == 3) as usize {
-                let open: Vec<Half> = map.u().collect();
-                let Some(&e) = open.get(step.0 as usize % open.len().max(1)) else {
-                    break;
-                };
-                augment(&mut map, e, step);
-            }
-            legs.sync(&map);
-            let wanted = |v: usize| a >> (v % 64) & 1 == 1 && b >> (v / 3 % 64) & 1 == 1;
-            let every = 1 + (ask >> 6) as usize;
-            for from in (0..map.n()).filter(|v| (v + ask as usize).is_multiple_of(every)) {
-                let expected = fresh
-                    .nearest(&map, from, wanted)
-                    .map(|to| (to, fresh.path(&map, from, to).to_vec()));
-                let got = legs
-                    .nearest(&mut memo, &map, from, wanted)
-                    .map(|(to, path)| (to, path.to_vec()));
-                prop_assert_eq!(got, expected);
-            }
-        }
-        Ok(legs.counts)
-    }
-
-    proptest! {
-        #![proptest_config(ProptestConfig { cases: 300, failure_persistence: None, ..ProptestConfig::default() })]
-        #[test]
-        fn answers_as_a_fresh_search(
-            start in prop::collection::vec(any::<(u8, u8, u8)>(), 0..12),
-            steps in prop::collection::vec((any::<(u8, u8, u8)>(), any::<u8>(), any::<u8>()), 1..30),
-            masks in any::<(u64, u64)>(),
-        ) {
-            history(&start, &steps, masks)?;
-        }
-    }
-
-    /// The histories above reach every way the memo has of answering and
-    /// of keeping its tables: a proptest whose legs were never given back,
-    /// replayed and kept or not, compacted or forgotten, could not fail where
-    /// those go wrong.
-    #[test]
-    fn histories_give_legs_back_compact_and_forget() {
-        let mut rng = ChaCha8Rng::seed_from_u64(13);
-        let mut byte = || rng.next_u32() as u8;
-        let mut total = Counts::default();
-        for _ in 0..200 {
-            let start: Vec<_> = (0..8).map(|_| (byte(), byte(), byte())).collect();
-            let steps: Vec<_> = (0..40)
-                .map(|_| ((byte(), byte(), byte()), byte(), byte()))
-                .collect();
-            let masks = (u64::MAX, u64::from(byte()) << 8 | 0x3f);
-            let counts = history(&start, &steps, masks).expect("the memo answers as a search");
-            total.hits += counts.hits;
-            total.replays += counts.replays;
-            total.kept += counts.kept;
-            total.compactions += counts.compactions;
-            // Less the first, when the memo meets its map.
-            total.forgets += counts.forgets - 1;
-            total.full += counts.full;
-        }
-        assert!(
-            total.hits > total.kept
-                && total.kept > 0
-                && total.replays > total.kept
-                && total.compactions > 0
-                && total.forgets > total.full
-                && total.full > 0,
-            "{total:?}"
-        );
-    }
-
-    /// A vertex as near as the leg's end and numbered lower comes first in
-    /// the order of §5 once it is wanted: from v0, with v1 and v2 both one
-    /// door away, the leg to v2 ends when v1 is wanted too.
-    #[test]
-    fn a_nearer_vertex_in_the_order_that_becomes_wanted_ends_the_leg() {
-        let mut map = Map::new(2);
-        let u = map.add_vertex(Half::new(0, 0), 1);
-        let t = map.add_vertex(Half::new(0, 1), 1);
-        let (mut legs, mut search) = (Legs::new(), Search::new());
-        let to = |legs: &mut Legs, search: &mut Search, wanted: &dyn Fn(usize) -> bool| {
-            legs.nearest(search, &map, 0, wanted).map(|(to, _)| to)
-        };
-        assert_eq!(to(&mut legs, &mut search, &|v| v == t), Some(t));
-        assert_eq!(to(&mut legs, &mut search, &|v| v == t), Some(t));
-        assert_eq!(legs.counts.hits, 1);
-        assert_eq!(to(&mut legs, &mut search, &|v| v == t || v == u), Some(u));
-    }
-
-    /// On a path a - b - c - d with d wanted, a new vertex beyond d leaves
-    /// the leg from a alone, and a new edge at b ends it.
-    #[test]
-    fn a_leg_is_reused_until_an_augmentation_changes_it() {
-        let mut map = Map::new(2);
-        let b = map.add_vertex(Half::new(0, 0), 3);
-        let c = map.add_vertex(Half::new(b, 1), 2);
-        let d = map.add_vertex(Half::new(c, 1), 3);
-        let (mut legs, mut search) = (Legs::new(), Search::new());
-        let wanted = |v: usize| v == d;
-        let ask = |legs: &mut Legs, search: &mut Search, map: &Map| {
-            legs.nearest(search, map, 0, wanted)
-                .map(|(to, path)| (to, path.len()))
-        };
-        assert_eq!(ask(&mut legs, &mut search, &map), Some((d, 3)));
-        assert_eq!(legs.counts.hits, 0);
-        map.add_vertex(Half::new(d, 1), 1);
-        assert_eq!(ask(&mut legs, &mut search, &map), Some((d, 3)));
-        assert_eq!(
-            legs.counts.hits, 1,
-            "an augmentation beyond the leg's end keeps it"
-        );
-        map.join(Half::new(b, 2), Half::new(d, 2));
-        assert_eq!(ask(&mut legs, &mut search, &map), Some((d, 2)));
-        assert_eq!(
-            legs.counts.hits, 1,
-            "an augmentation within the leg ends it"
-        );
-    }
-
-    /// From v0, p and q one door away and t beyond p, t wanted: an edge
-    /// between p and q (both at 1) changes no distance and keeps the leg; a
-    /// leaf hung on v0 is recorded at 1, and once wanted it is the answer.
-    #[test]
-    fn a_replayed_leg_is_kept_by_what_changes_no_distance() {
-        let mut map = Map::new(3);
-        let p = map.add_vertex(Half::new(0, 0), 3);
-        let q = map.add_vertex(Half::new(0, 1), 3);
-        let t = map.add_vertex(Half::new(p, 1), 1);
-        let (mut legs, mut search) = (Legs::new(), Search::new());
-        let ask =
-            |legs: &mut Legs, search: &mut Search, map: &Map, wanted: &dyn Fn(usize) -> bool| {
-                legs.nearest(search, map, 0, wanted)
-                    .map(|(to, path)| (to, path.to_vec()))
-            };
-        let to_t = ask(&mut legs, &mut search, &map, &|v| v == t);
-        assert_eq!(
-            to_t.as_ref().map(|(to, path)| (*to, path.len())),
-            Some((t, 2))
-        );
-        map.join(Half::new(p, 2), Half::new(q, 1));
-        assert_eq!(ask(&mut legs, &mut search, &map, &|v| v == t), to_t);
-        assert_eq!((legs.counts.replays, legs.counts.kept), (1, 1));
-        let z = map.add_vertex(Half::new(0, 2), 1);
-        assert_eq!(ask(&mut legs, &mut search, &map, &|v| v == t), to_t);
-        assert_eq!((legs.counts.replays, legs.counts.kept), (2, 2));
-        let to_z = ask(&mut legs, &mut search, &map, &|v| v == t || v == z);
-        assert_eq!(to_z.map(|(to, _)| to), Some(z));
-        assert_eq!(legs.counts.hits, 2, "the leaf, recorded, ends the leg");
-    }
-}
+mod tests;

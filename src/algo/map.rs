@@ -59,6 +59,8 @@ pub struct Map<S: Storage = Plain> {
     /// The two ends of the edge the last augmentation added (for a non-loop
     /// one, e and the new vertex's door 0): the only doors it changed.
     last: (Half, Half),
+    /// How many doors are taken, and which when it is one.
+    taken: (u32, Option<Half>),
 }
 
 /// A map vertex: its doors, its first door in U, its place in the list of
@@ -166,6 +168,7 @@ impl<S: Storage> Map<S> {
             identity: Identity::fresh(),
             edits: 0,
             last: (Half::new(0, 0), Half::new(0, 0)),
+            taken: (0, None),
         }
     }
 
@@ -248,6 +251,27 @@ impl<S: Storage> Map<S> {
         row.first_open < row.degree()
     }
 
+    /// Whether v has a door not yet explored: in U, or taken. A vertex
+    /// without one can never gain an edge, so no later augmentation
+    /// changes its doors.
+    #[inline]
+    pub fn unexplored(&self, v: usize) -> bool {
+        self.has_open(v)
+            || match self.taken {
+                (0, _) => false,
+                (_, Some(e)) => e.v as usize == v,
+                (_, None) => self.doors(v).any(|d| *d == Door::Taken),
+            }
+    }
+
+    /// A taken door left that state: which one is left taken, if one is,
+    /// is no longer known.
+    #[inline]
+    fn untake(&mut self) {
+        self.taken.0 -= 1;
+        self.taken.1 = None;
+    }
+
     /// Keeps v's first open door true after door `door` of v left U.
     #[inline]
     fn closed(&mut self, v: usize, door: usize) {
@@ -300,6 +324,8 @@ impl<S: Storage> Map<S> {
         let door = &mut self.doors[i];
         assert_eq!(*door, Door::Open, "take: {e} is not in U");
         *door = Door::Taken;
+        self.taken.0 += 1;
+        self.taken.1 = (self.taken.0 == 1).then_some(e);
         self.open -= 1;
         self.closed(e.v as usize, e.door as usize);
     }
@@ -309,6 +335,7 @@ impl<S: Storage> Map<S> {
         let i = self.index(e);
         assert_eq!(self.doors[i], Door::Taken, "give back: {e} was not taken");
         self.doors[i] = Door::Open;
+        self.untake();
         self.open += 1;
         let v = e.v as usize;
         self.rows[v].first_open = self.rows[v].first_open.min(e.door);
@@ -327,6 +354,9 @@ impl<S: Storage> Map<S> {
             Door::To(_) => panic!("{h} is already explored"),
         };
         *door = Door::To(to);
+        if !was_open {
+            self.untake();
+        }
         self.edits += 1;
         if was_open {
             self.open -= 1;
@@ -403,6 +433,7 @@ impl<S: Storage> Map<S> {
             identity: Identity::fresh(),
             edits: 0,
             last: (Half::new(0, 0), Half::new(0, 0)),
+            taken: (0, None),
         };
         for (v, vertex) in doors.iter().enumerate() {
             let start = map.doors.len() as u32;
