@@ -121,9 +121,10 @@ struct Leg {
     made: u32,
     from: u32,
     to: u32,
-    /// The vertices before `to`, r crossings away, from `vertices[at..]`:
-    /// `deep` of them within r - 2, then `shell` at r - 1, then `rim` at r
-    /// with a lower number.
+    /// The vertices before `to`, r crossings away, with a door not yet
+    /// explored when the leg was found (and the leaves a replay hung on
+    /// them), from `vertices[at..]`: `deep` of them within r - 2, then
+    /// `shell` at r - 1, then `rim` at r with a lower number.
     at: u32,
     deep: u32,
     shell: u32,
@@ -147,13 +148,13 @@ impl Leg {
     }
 }
 
-/// The most vertices the legs may hold, per vertex of S plus room for
-/// small maps, where a hub's leaves could each remember a leg over all the
-/// others: past it every leg is forgotten and the memo starts again. With
-/// the dead entries (8 bytes each, with its distance), the paths (no longer
-/// than their legs' lists, at 8 bytes a step), the legs, the per-vertex
+/// The most entries the legs may hold (their vertices and their paths'
+/// steps), per vertex of S plus room for small maps, where a hub's leaves
+/// could each remember a leg over all the others: past it every leg is
+/// forgotten and the memo starts again. With the dead entries (8 bytes a
+/// vertex, with its distance, and 8 a step), the legs, the per-vertex
 /// tables and the log (20 bytes an augmentation), the memo then stays under
-/// about 600 bytes a vertex of S, and one leg more. Small in the tests, so
+/// about 400 bytes a vertex of S, and one leg more. Small in the tests, so
 /// that they reach it.
 const ROOM_PER_VERTEX: usize = if cfg!(test) { 1 } else { 16 };
 const ROOM: usize = if cfg!(test) { 16 } else { 1 << 16 };
@@ -270,7 +271,12 @@ impl Legs {
         let slot = self.from[from] as usize;
         if let Some(&leg) = self.legs.get(slot) {
             let kept = match self.check(&leg, &want) {
-                Check::Holds => Some(leg),
+                Check::Holds => {
+                    // No augmentation since touched it: it is as if found
+                    // now, and a later replay reads only what comes after.
+                    self.legs[slot].made = self.count;
+                    Some(leg)
+                }
                 // Where the replay left it: it may have compacted the tables.
                 Check::Touched => self.replay(map, slot, &want),
                 Check::Fails => None,
@@ -322,10 +328,10 @@ impl Legs {
 
     /// Writes down the leg the last search found from `from` to `to`.
     fn remember(&mut self, search: &mut Search, map: &Map, from: usize, to: usize) -> Leg {
-        if self.live.0 > room(map.n()) {
+        if self.live.0 + self.live.1 > room(map.n()) {
             self.counts.full += 1;
             self.forget();
-        } else if sparse(self.vertices.len(), self.live.0) {
+        } else if self.sparse() {
             self.compact();
         }
         // The leg from `from` is replaced: its entries are dead from here.
@@ -390,6 +396,12 @@ impl Legs {
             }
         }
         leg
+    }
+
+    /// Whether dead entries are most of the vertex table's or the path
+    /// table's (see [`sparse`]).
+    fn sparse(&self) -> bool {
+        sparse(self.vertices.len(), self.live.0) || sparse(self.paths.len(), self.live.1)
     }
 
     /// The tables without what no leg uses any more, each as large as it

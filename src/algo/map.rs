@@ -59,7 +59,9 @@ pub struct Map<S: Storage = Plain> {
     /// The two ends of the edge the last augmentation added (for a non-loop
     /// one, e and the new vertex's door 0): the only doors it changed.
     last: (Half, Half),
-    /// How many doors are taken, and which when it is one.
+    /// How many doors are taken, and which one when a single door was
+    /// taken since none was (`None` once a count above one falls back: then
+    /// the doors are looked through).
     taken: (u32, Option<Half>),
 }
 
@@ -553,6 +555,10 @@ mod tests {
                 prop_assert_eq!(listed, scanned.clone());
                 for v in 0..map.n() {
                     prop_assert_eq!(map.has_open(v), scanned.contains(&v));
+                    prop_assert_eq!(
+                        map.unexplored(v),
+                        map.doors_of(v).iter().any(|d| !matches!(d, Door::To(_)))
+                    );
                     let doors: Vec<usize> = map.open_doors(v).collect();
                     let want: Vec<usize> = (0..map.degree(v))
                         .filter(|&d| map.door(Half::new(v, d)) == Door::Open)

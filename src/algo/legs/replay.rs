@@ -2,7 +2,7 @@
 //! [`super`]): the augmentations since the leg was found, read over the
 //! distances it records.
 
-use super::{Leg, Legs, room, sparse};
+use super::{Leg, Legs, room};
 use crate::algo::map::Map;
 use crate::event::Half;
 
@@ -115,10 +115,10 @@ impl Legs {
     /// Writes the leg in `slot` again at the end of the tables with the
     /// replay's extra vertices, as if found now; `None` if the memo is full.
     fn rewrite(&mut self, slot: usize) -> Option<Leg> {
-        if self.live.0 + self.extras.len() > room(self.n) {
+        if self.live.0 + self.live.1 + self.extras.len() > room(self.n) {
             return None;
         }
-        if sparse(self.vertices.len(), self.live.0) {
+        if self.sparse() {
             self.compact();
         }
         let old = self.legs[slot];

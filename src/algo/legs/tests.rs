@@ -1,5 +1,6 @@
 //! The memo against a fresh search, on random histories.
 
+use super::super::map::Door;
 use super::super::search::testing::{augment, grow};
 use super::*;
 use proptest::prelude::*;
@@ -28,7 +29,11 @@ fn history(
         a ^= 1 << (flip % 64);
         let mut answers = |map: &Map, legs: &mut Legs| {
             let wanted = |v: usize| {
-                a >> (v % 64) & 1 == 1 && b >> (v / 3 % 64) & 1 == 1 && map.unexplored(v)
+                // Read off the doors, not `Map::unexplored`, which the memo
+                // relies on.
+                a >> (v % 64) & 1 == 1
+                    && b >> (v / 3 % 64) & 1 == 1
+                    && map.doors_of(v).iter().any(|d| !matches!(d, Door::To(_)))
             };
             let every = 1 + (ask >> 6) as usize;
             for from in (0..map.n()).filter(|v| (v + ask as usize).is_multiple_of(every)) {
