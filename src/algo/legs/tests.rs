@@ -78,22 +78,26 @@ proptest! {
 }
 
 /// The histories above reach every way the memo has of answering and
-/// of keeping its tables: a proptest whose legs were never given back,
-/// replayed and kept or not, compacted or forgotten, could not fail where
-/// those go wrong.
+/// of keeping its tables: a proptest whose legs were never given back (by
+/// a vertex's newest leg and by its older one), replayed and kept or not,
+/// compacted or forgotten, could not fail where those go wrong.
 #[test]
 fn histories_give_legs_back_compact_and_forget() {
     let mut rng = ChaCha8Rng::seed_from_u64(13);
     let mut byte = || rng.next_u32() as u8;
     let mut total = Counts::default();
-    for _ in 0..200 {
+    for i in 0..200 {
         let start: Vec<_> = (0..8).map(|_| (byte(), byte(), byte())).collect();
+        // Every other history flips only four of the wanted vertices, back
+        // and forth, as tours that alternate between two orders do.
+        let few = if i % 2 == 0 { 0xff } else { 0xc3 };
         let steps: Vec<_> = (0..40)
-            .map(|_| ((byte(), byte(), byte()), byte(), byte()))
+            .map(|_| ((byte(), byte(), byte()), byte() & few, byte()))
             .collect();
         let masks = (u64::MAX, u64::from(byte()) << 8 | 0x3f);
         let counts = history(&start, &steps, masks).expect("the memo answers as a search");
         total.hits += counts.hits;
+        total.older += counts.older;
         total.replays += counts.replays;
         total.kept += counts.kept;
         total.compactions += counts.compactions;
@@ -103,6 +107,7 @@ fn histories_give_legs_back_compact_and_forget() {
     }
     assert!(
         total.hits > total.kept
+            && total.older > 0
             && total.kept > 0
             && total.replays > total.kept
             && total.compactions > 0
