@@ -106,7 +106,8 @@ enum Check {
     Fails,
 }
 
-/// How often a remembered leg was given back, replayed and of those kept,
+/// How often a remembered leg was given back (and by a vertex's older
+/// leg), replayed and of those kept,
 /// the tables compacted, every leg forgotten, and of those because the memo
 /// was full.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -165,7 +166,7 @@ impl Leg {
 const ROOM_PER_VERTEX: usize = if cfg!(test) { 4 } else { 16 };
 const ROOM: usize = if cfg!(test) { 16 } else { 1 << 16 };
 
-/// The most vertices the legs may hold on a map of `n` vertices.
+/// The most entries the legs may hold on a map of `n` vertices.
 fn room(n: usize) -> usize {
     ROOM_PER_VERTEX * n + ROOM
 }
@@ -261,6 +262,8 @@ impl Legs {
     /// holds, else a search, remembered. `want` holds only at vertices with
     /// a door not yet explored ([`Map::unexplored`]): the legs look for
     /// wanted vertices among those alone.
+    // Always inlined into the tour: called, it cost a string search 0.5 %
+    // more instructions (callgrind, 20 x 20, l = 8).
     #[inline(always)]
     pub fn nearest<'a>(
         &'a mut self,
