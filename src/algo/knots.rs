@@ -10,6 +10,7 @@ use super::Map;
 use crate::body::{Halt, Robot};
 
 /// Ties the knot of map vertex `v` here, plain or next to `door`.
+#[inline]
 pub(super) fn tie_knot(robot: &mut Robot, v: usize, door: Option<usize>) -> Result<(), Halt> {
     let id = robot.knot(door)?;
     if id as usize != v {
@@ -27,6 +28,9 @@ pub(super) fn start_door(robot: &Robot) -> Option<usize> {
 }
 
 /// The map vertex whose knot is here, with the relative door it lies next to.
+// Always inlined: every arrival of a knotted robot reads it, and a call
+// returns its answer through memory.
+#[inline(always)]
 pub(super) fn knot_here(robot: &Robot, map: &Map) -> Result<Option<(usize, Option<usize>)>, Halt> {
     let Some((id, door)) = robot.first_knot_here() else {
         return Ok(None);

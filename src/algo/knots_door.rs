@@ -59,6 +59,7 @@ pub fn run(robot: &mut Robot, _: Params) -> Result<Map, Halt> {
 /// The door-knot oracle, on arrival at v_u by e: no knot -> v_u is new (knot
 /// it next to its entry door, non-loop augmentation); a knot -> it names the
 /// vertex y and lies next to y's door 0, which fixes the entry door.
+#[inline(always)]
 pub(super) fn arrive(robot: &mut Robot, map: &mut Map, e: Half) -> Result<Arrival, Halt> {
     let degree = robot.degree();
     let Some((y, knot_door)) = knot_here(robot, map)? else {

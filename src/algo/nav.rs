@@ -49,6 +49,7 @@ impl Pose {
     }
 
     /// Cross map door `door`, which must be explored.
+    #[inline]
     pub fn cross(
         &mut self,
         robot: &mut Robot,
@@ -87,6 +88,7 @@ impl Pose {
 
     /// Cross map door `door` of the current vertex into the unknown (e is
     /// not yet in S). The robot arrives with its reference at the entry door.
+    #[inline]
     pub fn explore(&mut self, robot: &mut Robot, map: &Map, door: usize) -> Result<(), Halt> {
         robot.go(self.relative(map, door), Intent::Explore)
     }

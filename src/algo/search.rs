@@ -102,6 +102,9 @@ impl Search {
 
     /// The closest e in U from `from` that is not one of `skip`: fewest
     /// crossings, then lowest map vertex, then lowest door.
+    // Inlined, with the search itself left a call: the knotted robots ask
+    // on every step, and most often the answer is where they stand.
+    #[inline]
     pub fn closest_open_but(&mut self, map: &Map, from: usize, skip: &[Half]) -> Option<Half> {
         if skip.is_empty() {
             // Only the pebble robots pass doors over: for the others a
@@ -112,6 +115,15 @@ impl Search {
             if let Some(d) = map.first_open(from) {
                 return Some(Half::new(from, d));
             }
+        }
+        self.closest_open_searched(map, from, skip)
+    }
+
+    /// [`Search::closest_open_but`] where the robot's own vertex does not
+    /// answer.
+    #[inline(never)]
+    fn closest_open_searched(&mut self, map: &Map, from: usize, skip: &[Half]) -> Option<Half> {
+        if skip.is_empty() {
             let v = self.nearest(map, from, |v| map.has_open(v))?;
             return map.first_open(v).map(|d| Half::new(v, d));
         }

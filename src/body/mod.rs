@@ -217,6 +217,7 @@ impl<S: Storage> Body<S> {
         self.marker.is_none()
     }
 
+    #[inline]
     pub fn knot(&mut self, door: Option<usize>) -> Result<u32, Misuse> {
         let port = door.map(|d| self.check_door(d)).transpose()?;
         self.string.knot(self.at, port)
@@ -319,7 +320,7 @@ impl<S: Storage> Body<S> {
     /// algorithms read on every arrival.
     #[inline]
     pub fn first_knot_here(&self) -> Option<(u32, Option<usize>)> {
-        let k = self.string.knots_at(self.at).next()?;
+        let k = self.string.first_knot_at(self.at)?;
         Some((k.id, k.port.map(|p| self.door_of(p))))
     }
 

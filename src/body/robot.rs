@@ -191,7 +191,9 @@ impl<'s> Robot<'s> {
     }
 
     /// Narrate what the algorithm is doing (hypotheses, augmentations, ...).
-    #[inline]
+    // Always inlined: called with a literal event, it folds to the listens
+    // check, where a call would build the event, and drop it, in memory.
+    #[inline(always)]
     pub fn note(&mut self, event: Event) -> Result<(), Halt> {
         if event.is_physical() {
             return Err(Halt::Misuse(format!(

@@ -235,6 +235,7 @@ impl<S: Storage> StringState<S> {
         }
     }
 
+    #[inline]
     pub(super) fn knot(&mut self, at: usize, port: Option<usize>) -> Result<u32, Misuse> {
         if self.length != StringLength::Unbounded {
             return misuse("knot: only an unbounded string can be knotted");
@@ -253,12 +254,19 @@ impl<S: Storage> StringState<S> {
             self.last_knot.resize(at + 1, NONE);
         }
         self.next_knot.push(NONE);
-        match self.last_knot[at] {
+        match std::mem::replace(&mut self.last_knot[at], id) {
             NONE => self.first_knot[at] = id,
             last => self.next_knot[last as usize] = id,
         }
-        self.last_knot[at] = id;
         Ok(id)
+    }
+
+    /// The first knot tied at v: what the knotted robots read on every
+    /// arrival, without the chain's iterator.
+    #[inline(always)]
+    pub fn first_knot_at(&self, v: usize) -> Option<&Knot> {
+        let k = *self.first_knot.get(v)?;
+        self.knots.get(k as usize)
     }
 
     #[inline]
