@@ -380,16 +380,21 @@ impl<S: Storage> Map<S> {
         if degree > 1 {
             self.doors.resize(self.doors.len() + degree - 1, Door::Open);
         }
-        // Door 1 is the first open one; with one door, 1 = degree says none is.
+        // Door 1 is the first open one; with one door, 1 = degree says none
+        // is. A new vertex with an open door joins the open list as it is
+        // written.
+        let slot = if degree > 1 {
+            self.with_open.push(v as u32);
+            (self.with_open.len() - 1) as u32
+        } else {
+            u32::MAX
+        };
         self.rows.push(Row {
             start,
             end: self.doors.len() as u32,
             first_open: 1,
-            slot: u32::MAX,
+            slot,
         });
-        if degree > 1 {
-            self.join_open_list(v);
-        }
         self.open += degree - 1;
         self.edits += 1;
         self.close(e, far);
