@@ -24,6 +24,19 @@ pub struct Search {
     root: usize,
     /// The edition of S the last search read (`Map::edition`).
     edition: (u64, u64),
+    /// The last answer GREEDY found one crossing away, with the door a path
+    /// there takes: `go_to` then needs no search.
+    step: Option<Step>,
+}
+
+/// A shortest path of one crossing: from `from`, by `door`, to `to`, in
+/// edition `edition` of S.
+#[derive(Clone, Copy, Debug)]
+struct Step {
+    edition: (u64, u64),
+    from: usize,
+    to: usize,
+    door: usize,
 }
 
 #[derive(Clone, Copy, Debug, Default)]
@@ -124,7 +137,10 @@ impl Search {
     #[inline(never)]
     fn closest_open_searched(&mut self, map: &Map, from: usize, skip: &[Half]) -> Option<Half> {
         if skip.is_empty() {
-            let v = self.nearest(map, from, |v| map.has_open(v))?;
+            let v = match self.open_neighbour(map, from) {
+                Some(v) => v,
+                None => self.nearest(map, from, |v| map.has_open(v))?,
+            };
             return map.first_open(v).map(|d| Half::new(v, d));
         }
         let open = |v: usize| {
@@ -134,6 +150,34 @@ impl Search {
         };
         let v = self.nearest(map, from, |v| open(v).is_some())?;
         open(v)
+    }
+
+    /// The lowest map vertex one crossing from `from` with a door in U:
+    /// `nearest`'s answer when there is one, since the vertices one crossing
+    /// away are `from`'s neighbours, read off `from`'s doors without marks or
+    /// a queue. (A knotted robot that validates stands past the vertex it
+    /// recognised, which most often still has such a door.) The door a path
+    /// there takes is remembered: of parallel doors, the one whose far end is
+    /// the lowest door, as [`read_path`] takes it.
+    fn open_neighbour(&mut self, map: &Map, from: usize) -> Option<usize> {
+        let mut best: Option<(Half, usize)> = None;
+        for (door, d) in map.doors_of(from).iter().enumerate() {
+            if let Door::To(t) = *d
+                && map.has_open(t.v as usize)
+                && best.is_none_or(|(b, _)| (t.v, t.door) < (b.v, b.door))
+            {
+                best = Some((t, door));
+            }
+        }
+        let (to, door) = best?;
+        let to = to.v as usize;
+        self.step = Some(Step {
+            edition: map.edition(),
+            from,
+            to,
+            door,
+        });
+        Some(to)
     }
 
     /// The whole search tree rooted at `root`; read it with [`Search::depth`]
@@ -186,6 +230,12 @@ impl Search {
     pub fn path(&mut self, map: &Map, from: usize, to: usize) -> &[Half] {
         self.path.clear();
         if from == to {
+            return &self.path;
+        }
+        if let Some(step) = self.step
+            && (step.edition, step.from, step.to) == (map.edition(), from, to)
+        {
+            self.path.push(Half::new(from, step.door));
             return &self.path;
         }
         let reached = self.edition == map.edition() && self.root == from;
@@ -421,7 +471,7 @@ pub(super) mod testing {
 
 #[cfg(test)]
 mod tests {
-    use super::testing::{full, grow};
+    use super::testing::{augment, full, grow};
     use super::*;
     use proptest::prelude::*;
 
@@ -435,6 +485,24 @@ mod tests {
             v = map.target(h).unwrap().v as usize;
         }
         path
+    }
+
+    /// A way remembered in one edition of S is not taken in the next: here
+    /// the door under exploration at v2 becomes a second edge to v1, whose
+    /// far end is the lower door, so the way from v2 to v1 changes.
+    #[test]
+    fn a_remembered_way_is_for_its_edition_of_s() {
+        let mut map = Map::new(2);
+        map.add_vertex(Half::new(0, 0), 4);
+        map.add_vertex(Half::new(0, 1), 3);
+        map.join(Half::new(2, 1), Half::new(1, 3));
+        map.take(Half::new(2, 2));
+        let mut search = Search::new();
+        assert_eq!(search.closest_open_but(&map, 2, &[]), Some(Half::new(1, 1)));
+        assert_eq!(search.path(&map, 2, 1), [Half::new(2, 1)]);
+        map.join(Half::new(2, 2), Half::new(1, 2));
+        assert_eq!(search.path(&map, 2, 1), [Half::new(2, 2)]);
+        assert_eq!(full_path(&map, 2, 1), [Half::new(2, 2)]);
     }
 
     proptest! {
@@ -470,6 +538,40 @@ mod tests {
                     prop_assert_eq!(search.path(&map, to, from).to_vec(), full_path(&map, to, from));
                     prop_assert_eq!(search.path(&map, from, to).to_vec(), full_path(&map, from, to));
                 }
+            }
+        }
+
+        /// GREEDY's question and its way there, with one search kept while S
+        /// grows: a way remembered for one edition of S (a neighbour's, read
+        /// off the doors) is not taken in the next, where a parallel door may
+        /// have become the lower.
+        #[test]
+        fn greedy_agrees_while_s_grows(steps in prop::collection::vec(any::<(u8, u8, u8)>(), 0..40)) {
+            let mut map = Map::new(3);
+            let mut search = Search::new();
+            let mut last = None;
+            for &step in &steps {
+                if let Some((from, to)) = last {
+                    prop_assert_eq!(search.path(&map, from, to).to_vec(), full_path(&map, from, to));
+                }
+                for from in 0..map.n() {
+                    let tree = full(&map, from);
+                    let open = (0..map.n())
+                        .filter(|&v| map.has_open(v) && tree[v].is_some())
+                        .min_by_key(|&v| (tree[v].unwrap().0, v))
+                        .map(|v| Half::new(v, map.open_doors(v).next().unwrap()));
+                    prop_assert_eq!(search.closest_open_but(&map, from, &[]), open);
+                    if let Some(e) = open {
+                        let to = e.v as usize;
+                        prop_assert_eq!(search.path(&map, from, to).to_vec(), full_path(&map, from, to));
+                        last = Some((from, to));
+                    }
+                }
+                let open: Vec<Half> = map.u().collect();
+                if open.is_empty() {
+                    break;
+                }
+                augment(&mut map, open[step.0 as usize % open.len()], step);
             }
         }
     }
