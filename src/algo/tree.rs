@@ -253,6 +253,10 @@ impl Tree {
 
     /// Each crossing from `from` up to the root, with the half-edge it
     /// arrives by.
+    // Inlined, so that the walk's closure keeps its state in registers: as a
+    // call of its own, the ε robots' test paths took a tenth more
+    // instructions (callgrind 20 × 20, fixed-epsilon+ 42.2 against 46.5 M).
+    #[inline]
     pub fn up_from(&self, map: &Map, from: usize, each: impl FnMut(Half, Half)) {
         assert!(
             self.depth(from).is_some(),

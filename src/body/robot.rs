@@ -126,7 +126,10 @@ impl<'s> Robot<'s> {
         }
     }
 
-    #[inline]
+    // Always inlined: every crossing of a run comes through it; as a call
+    // of its own it returned its answer through memory (knots-greedy and
+    // knots-vertex: about one point of the raw walk's rate each).
+    #[inline(always)]
     pub fn try_go(&mut self, door: usize, intent: Intent) -> Result<Step, Halt> {
         self.budget()?;
         let step = self.body.go(door, intent)?;
