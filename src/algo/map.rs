@@ -380,21 +380,16 @@ impl<S: Storage> Map<S> {
         if degree > 1 {
             self.doors.resize(self.doors.len() + degree - 1, Door::Open);
         }
-        // Door 1 is the first open one; with one door, 1 = degree says none
-        // is. A new vertex with an open door joins the open list as it is
-        // written.
-        let slot = if degree > 1 {
-            self.with_open.push(v as u32);
-            (self.with_open.len() - 1) as u32
-        } else {
-            u32::MAX
-        };
+        // Door 1 is the first open one; with one door, 1 = degree says none is.
         self.rows.push(Row {
             start,
             end: self.doors.len() as u32,
             first_open: 1,
-            slot,
+            slot: u32::MAX,
         });
+        if degree > 1 {
+            self.join_open_list(v);
+        }
         self.open += degree - 1;
         self.edits += 1;
         self.close(e, far);
