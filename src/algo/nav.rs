@@ -49,7 +49,11 @@ impl Pose {
     }
 
     /// Cross map door `door`, which must be explored.
-    #[inline]
+    // Always inlined, like `Robot::go` under it: the map-walking robots
+    // cross through here, and as a call its Result<(), Halt> came back
+    // through memory (callgrind on a 20x20 lattice: bounded+ -5.5 %,
+    // fixed-epsilon+ -6 % instructions with both).
+    #[inline(always)]
     pub fn cross(
         &mut self,
         robot: &mut Robot,

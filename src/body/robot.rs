@@ -116,7 +116,9 @@ impl<'s> Robot<'s> {
 
     /// Cross door `door`. A refusal for lack of string is an error here; use
     /// [`Robot::try_go`] where the robot does not know its string's length.
-    #[inline]
+    // Always inlined for the same reason as `try_go` below: it is on every
+    // crossing of the robots that know their string.
+    #[inline(always)]
     pub fn go(&mut self, door: usize, intent: Intent) -> Result<(), Halt> {
         match self.try_go(door, intent)? {
             Step::Moved => Ok(()),
