@@ -235,6 +235,15 @@ impl Costs {
         *self.get_mut(intent) += 1;
     }
 
+    /// The costs of counts by intent, in the order of [`Intent::ALL`].
+    pub fn from_tally(tally: [u64; Intent::ALL.len()]) -> Costs {
+        let mut costs = Costs::default();
+        for (intent, n) in Intent::ALL.into_iter().zip(tally) {
+            *costs.get_mut(intent) = n;
+        }
+        costs
+    }
+
     pub fn get(&self, intent: Intent) -> u64 {
         match intent {
             Intent::Explore => self.explore,

@@ -55,7 +55,10 @@ pub struct Body<S: Storage = Plain> {
     /// The one marker (a pebble): `None` while the robot carries it, else
     /// the vertex it lies at. It marks a vertex, never a door.
     marker: Option<usize>,
-    costs: Costs,
+    /// Crossings by intent, indexed by `Intent as usize`: a crossing adds
+    /// to its count without branching on the intent, where a `match` over
+    /// `Costs`' fields compiled to a jump table on every crossing.
+    tally: [u64; Intent::ALL.len()],
 }
 
 impl<S: Storage> Body<S> {
@@ -69,7 +72,7 @@ impl<S: Storage> Body<S> {
             ref_port,
             string,
             marker: None,
-            costs: Costs::default(),
+            tally: [0; Intent::ALL.len()],
         }
     }
 
@@ -93,7 +96,13 @@ impl<S: Storage> Body<S> {
 
     #[inline]
     pub fn costs(&self) -> Costs {
-        self.costs
+        Costs::from_tally(self.tally)
+    }
+
+    /// Every crossing so far: `costs().total()`.
+    #[inline]
+    pub fn crossings(&self) -> u64 {
+        self.tally.iter().sum()
     }
 
     #[inline]
@@ -163,7 +172,7 @@ impl<S: Storage> Body<S> {
     fn cross(&mut self, vertex: usize, port: usize, intent: Intent) {
         self.at = vertex;
         self.ref_port = port;
-        self.costs.add(intent);
+        self.tally[intent as usize] += 1;
     }
 
     pub fn tie(&mut self, door: Option<usize>) -> Result<(), Misuse> {

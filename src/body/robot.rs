@@ -107,7 +107,7 @@ impl<'s> Robot<'s> {
     #[inline]
     fn budget(&self) -> Result<(), Halt> {
         match self.max_crossings {
-            Some(max) if self.body.costs().total() >= max => Err(Halt::MaxCrossings(max)),
+            Some(max) if self.body.crossings() >= max => Err(Halt::MaxCrossings(max)),
             _ => Ok(()),
         }
     }
