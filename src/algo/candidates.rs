@@ -24,13 +24,22 @@ impl Candidates {
         if self.left.len() < map.n() {
             self.left.resize(map.n(), false);
         }
-        for &v in map.vertices_with_open() {
-            if keep(v as usize) {
-                self.left[v as usize] = true;
-                self.listed.push(v);
-            }
+        // Without a branch on `keep`: every vertex is written and the kept
+        // ones counted. Which vertices a rule keeps follows S, and as a
+        // branch it was guessed wrong often enough to make this loop a
+        // twentieth of bounded+'s time (bench, 20 x 20, l = 8: 26 -> 28 %
+        // of the raw walk, for 0.6 % more instructions).
+        let open = map.vertices_with_open();
+        self.listed.resize(open.len(), 0);
+        let mut kept = 0;
+        for &v in open {
+            let k = keep(v as usize);
+            self.left[v as usize] = k;
+            self.listed[kept] = v;
+            kept += k as usize;
         }
-        self.listed.len() as u32
+        self.listed.truncate(kept);
+        kept as u32
     }
 
     /// Whether each map vertex is still a candidate; a tour clears a flag
