@@ -322,7 +322,9 @@ impl Legs {
             if want(v) {
                 return Check::Fails;
             }
-            touched |= joined[v] > made || grown[v] > made;
+            // `|`, not `||`: both tables are read anyway, and a branch on
+            // the first was guessed wrong often (callgrind -0.7 %).
+            touched |= (joined[v] > made) | (grown[v] > made);
         }
         for &v in shell {
             let v = v as usize;
