@@ -226,6 +226,18 @@ pub struct Costs {
     pub rewind: u64,
 }
 
+// A tally indexed by `Intent as usize` reads back through `Intent::ALL`.
+const _: () = {
+    let mut i = 0;
+    while i < Intent::ALL.len() {
+        assert!(
+            Intent::ALL[i] as usize == i,
+            "Intent::ALL is not in declaration order"
+        );
+        i += 1;
+    }
+};
+
 impl Costs {
     pub fn total(&self) -> u64 {
         self.explore + self.travel + self.validate + self.retrace + self.rewind
@@ -235,7 +247,9 @@ impl Costs {
         *self.get_mut(intent) += 1;
     }
 
-    /// The costs of counts by intent, in the order of [`Intent::ALL`].
+    /// The costs of counts by intent, in the order of [`Intent::ALL`]
+    /// (which is `Intent as usize`, as `Body` indexes its tally: checked
+    /// when compiling, below).
     pub fn from_tally(tally: [u64; Intent::ALL.len()]) -> Costs {
         let mut costs = Costs::default();
         for (intent, n) in Intent::ALL.into_iter().zip(tally) {
